@@ -3,7 +3,7 @@
 //   BuildGas/N/threads     the same in a granular gas at solid fraction 0.3 (random positions
 //                          without overlap, periodic cube), the flowing case of `bed --gas`
 //   RebuildCheck/N/threads needs_rebuild when no particle has moved past skin / 2 (the
-//                          check of every step between builds: the full scan)
+//                          check of every step between builds: the full scan), in equal parts
 // items/s = particles per second. threads > 1 only runs in parallel when built with OpenMP.
 #include "settled_packing.hpp"
 
@@ -115,8 +115,12 @@ void RebuildCheck(benchmark::State& state) {
     const auto threads = static_cast<std::size_t>(state.range(1));
     VerletList list(skin);
     list.build(c.particles, box, PairCutoff::contact_only(1, 0.5 * diameter));
+    const std::size_t n = c.particles.owned_count();
+    std::vector<std::size_t> bounds(threads + 1); // equal parts, one per thread
+    for (std::size_t t = 0; t <= threads; ++t)
+        bounds[t] = n * t / threads;
     for (auto _ : state)
-        benchmark::DoNotOptimize(list.needs_rebuild(c.particles, box, threads));
+        benchmark::DoNotOptimize(list.needs_rebuild(c.particles, box, detail::Parts(bounds)));
     state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
                             static_cast<std::int64_t>(c.particles.owned_count()));
 }

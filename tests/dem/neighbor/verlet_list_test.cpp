@@ -43,8 +43,8 @@ TEST_CASE("VerletList rebuilds once a particle has moved more than half the skin
     CHECK_THROWS_AS(no_skin.build(p, box, PairCutoff::contact_only(1, 0.5)), InvalidParameter);
 }
 
-TEST_CASE("VerletList: the displacement check gives the same answer for every thread count") {
-    // 10 648 spheres (above the size at which the check is threaded) on a lattice of spacing 1.
+TEST_CASE("VerletList: the displacement check gives the same answer for any split into parts") {
+    // 10 648 spheres on a lattice of spacing 1; parts of 1 to 4 threads, equal and unequal.
     const Periodic<Axis::x, Axis::y, Axis::z> box(Vec3(0, 0, 0), Vec3(22, 22, 22));
     ParticleStore p;
     for (int i = 0; i < 22; ++i)
@@ -56,20 +56,23 @@ TEST_CASE("VerletList: the displacement check gives the same answer for every th
     VerletList list(skin);
     list.build(p, box, PairCutoff::contact_only(1, 0.45), 2);
     const auto n = static_cast<ParticleStore::Index>(p.owned_count());
-    for (const std::size_t threads : {1, 2, 3, 4}) {
-        CAPTURE(threads);
-        CHECK_FALSE(list.needs_rebuild(p, box, threads));
+    const std::vector<std::vector<std::size_t>> splits{
+        {}, {0, n}, {0, n / 2, n}, {0, 10, n / 2 + 2, n}, {0, n / 4, n / 2, 3 * n / 4, n}};
+    for (const auto& split : splits) {
+        CAPTURE(split.size());
+        const detail::Parts parts(split);
+        CHECK_FALSE(list.needs_rebuild(p, box, parts));
         // Just below and just above skin / 2, for the first, a middle and the last particle
-        // (each in another thread's share).
+        // (in different parts).
         for (const ParticleStore::Index i : {ParticleStore::Index{0}, n / 2 + 1, n - 1}) {
             CAPTURE(i);
             const Vec3 x0 = p.position(i);
             p.position(i) += Vec3(0.0, 0.0999, 0.0);
-            CHECK_FALSE(list.needs_rebuild(p, box, threads));
+            CHECK_FALSE(list.needs_rebuild(p, box, parts));
             p.position(i) = x0 + Vec3(0.06, 0.06, 0.06); // |d| = 0.104 > skin / 2
-            CHECK(list.needs_rebuild(p, box, threads));
+            CHECK(list.needs_rebuild(p, box, parts));
             p.position(i) = x0 + Vec3(22.0, 0.0, -22.0); // a periodic image: no displacement
-            CHECK_FALSE(list.needs_rebuild(p, box, threads));
+            CHECK_FALSE(list.needs_rebuild(p, box, parts));
             p.position(i) = x0;
         }
     }

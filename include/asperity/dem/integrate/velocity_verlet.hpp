@@ -16,13 +16,12 @@ template <OrientationUpdate Orientation = OrientationUpdate::integrate>
 struct VelocityVerlet {
     static constexpr double force_time_fraction = 1.0;
 
-    /// threads: element-wise loops split over this many OpenMP threads (same result).
-    void advance_positions(ParticleStore& p, double dt, std::size_t threads = 1) const noexcept {
-        detail::kick(p, 0.5 * dt, threads);
-        detail::drift<Orientation>(p, dt, threads);
+    /// parts: particle ranges, one per OpenMP thread (detail::for_each_part; same result).
+    void advance_positions(ParticleStore& p, double dt, detail::Parts parts = {}) const noexcept {
+        detail::kick_drift<Orientation>(p, 0.5 * dt, dt, parts);
     }
-    void advance_velocities(ParticleStore& p, double dt, std::size_t threads = 1) const noexcept {
-        detail::kick(p, 0.5 * dt, threads);
+    void advance_velocities(ParticleStore& p, double dt, detail::Parts parts = {}) const noexcept {
+        detail::kick(p, 0.5 * dt, parts);
     }
 };
 

@@ -21,27 +21,22 @@ public:
 
     [[nodiscard]] double skin() const noexcept { return skin_; }
 
-    /// With threads > 1 (and OpenMP) the check is split over the threads; the answer does not
-    /// depend on the thread count.
+    /// `parts` (detail::for_each_part: one particle range per OpenMP thread; the Simulation
+    /// passes its force blocks', so each core reads the positions it has just written) splits
+    /// the check; the answer does not depend on it.
     template <class B>
     [[nodiscard]] bool needs_rebuild(const ParticleStore& p, const B& boundary,
-                                     std::size_t threads = 1) const {
+                                     detail::Parts parts = {}) const {
         if (builds_ == 0 || p.layout_version() != layout_version_ ||
             p.total_count() != reference_.size())
             return true;
         const double limit = 0.25 * skin_ * skin_; // (skin / 2)^2
-        const std::size_t n = reference_.size();
-        // Below ~10^4 particles the serial scan takes microseconds: a thread team costs more.
-        const std::size_t team = n < 8192 ? 1 : std::max<std::size_t>(threads, 1);
-        if (team == 1)
-            return moved_beyond(p, boundary, limit, 0, n, nullptr);
         std::atomic<bool> moved{false};
-        ASPERITY_OMP_PARALLEL(static_cast<int>(team)) {
-            const auto t = static_cast<std::size_t>(detail::thread_number());
-            const auto nt = static_cast<std::size_t>(detail::thread_count());
-            if (moved_beyond(p, boundary, limit, t * n / nt, (t + 1) * n / nt, &moved))
-                moved.store(true, std::memory_order_relaxed);
-        }
+        detail::for_each_part(parts, reference_.size(),
+                              [&](std::size_t, std::size_t begin, std::size_t end) {
+                                  if (moved_beyond(p, boundary, limit, begin, end, &moved))
+                                      moved.store(true, std::memory_order_relaxed);
+                              });
         return moved.load(std::memory_order_relaxed);
     }
 

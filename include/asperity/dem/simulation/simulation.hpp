@@ -184,10 +184,10 @@ public:
             std::copy(build_positions.begin(), build_positions.end(), x.begin());
         }
         build_neighbours();
+        partition_blocks(); // at the build positions, as the saved run
         if (!now.empty())
             std::copy(now.begin(), now.end(), x.begin());
         history_.attach(neighbours_.pairs(), particles_);
-        partition_blocks();
         rebuilds_ = rebuilds;
         force_rebuild_ = false;
         wall_loads_ = loads;
@@ -238,7 +238,8 @@ public:
         if constexpr (requires { neighbours_.bytes(); })
             b += neighbours_.bytes() - neighbours_.pairs().bytes();
         for (const Block& block : blocks_)
-            b += (block.force.capacity() + block.torque.capacity()) * sizeof(Vec3);
+            b += (block.force.capacity() + block.torque.capacity()) * sizeof(Vec3) +
+                 block.foreign.capacity() * sizeof(std::uint32_t);
         return b;
     }
 
@@ -257,12 +258,14 @@ private:
     };
     // Rows [row_begin, row_end) of the half list. The block adds the forces on its own rows'
     // particles straight into the store, and those on other particles (partners across a block
-    // boundary) into its spill buffers, indexed from spill_lo, which span every particle the
-    // block touches; only the entries outside its own rows are ever written (and zeroed).
+    // boundary) into its spill buffers, indexed from spill_lo. Only the entries of `foreign`
+    // (found when the list is built) are zeroed, written and reduced: with periodic seams the
+    // span is most of the store, the foreign particles a few per cent of it.
     struct Block {
         std::size_t row_begin = 0, row_end = 0;
-        std::size_t spill_lo = 0, spill_hi = 0;
-        std::vector<Vec3> force, torque; // spill buffers (threads > 1), reduced in block order
+        std::vector<std::uint32_t> foreign; // partners outside the own rows, ascending
+        std::size_t spill_lo = 0;           // foreign.front(): where the spill buffers start
+        std::vector<Vec3> force, torque;    // spill buffers (threads > 1), reduced in block order
         StepEnergy energy;
         Worst worst;
     };
@@ -413,20 +416,22 @@ private:
             walls_);
     }
 
-    // Integrators that take a thread count get the configured one (element-wise loops: the
-    // result does not depend on it).
+    // Integrators that take particle parts get the force blocks' (element-wise loops: the
+    // result does not depend on it; each particle stays on the core that computes its forces).
     void advance_positions(double dt) {
-        if constexpr (requires { integrator_.advance_positions(particles_, dt, config_.threads); })
-            integrator_.advance_positions(particles_, dt, config_.threads);
+        if constexpr (requires { integrator_.advance_positions(particles_, dt, parts()); })
+            integrator_.advance_positions(particles_, dt, parts());
         else
             integrator_.advance_positions(particles_, dt);
     }
     void advance_velocities(double dt) {
-        if constexpr (requires { integrator_.advance_velocities(particles_, dt, config_.threads); })
-            integrator_.advance_velocities(particles_, dt, config_.threads);
+        if constexpr (requires { integrator_.advance_velocities(particles_, dt, parts()); })
+            integrator_.advance_velocities(particles_, dt, parts());
         else
             integrator_.advance_velocities(particles_, dt);
     }
+    // Thread t's particles are [parts_[t], parts_[t + 1]): the rows of force block t.
+    [[nodiscard]] detail::Parts parts() const noexcept { return parts_; }
 
     // Free particles are wrapped into the periodic box at every neighbour rebuild (between
     // rebuilds they stay within skin / 2 of it); wall-group members, whose positions the groups
@@ -459,13 +464,11 @@ private:
         partition_blocks();
     }
 
-    // Structures that can split their check and build over threads get the configured count
-    // (their answer and list do not depend on it).
+    // Structures that can split their check over parts() and their build over threads get
+    // them (their answer and list do not depend on it).
     [[nodiscard]] bool needs_rebuild() const {
-        if constexpr (requires {
-                          neighbours_.needs_rebuild(particles_, boundary_, config_.threads);
-                      })
-            return neighbours_.needs_rebuild(particles_, boundary_, config_.threads);
+        if constexpr (requires { neighbours_.needs_rebuild(particles_, boundary_, parts()); })
+            return neighbours_.needs_rebuild(particles_, boundary_, parts());
         else
             return neighbours_.needs_rebuild(particles_, boundary_);
     }
@@ -478,36 +481,77 @@ private:
             neighbours_.build(particles_, boundary_, cutoff_);
     }
 
-    // Blocks of consecutive rows with about equal numbers of listed pairs.
+    // A listed pair is closer than its cut-off + skin at the build and each particle moved less
+    // than skin / 2 since (and is at most skin / 2 outside the box, which is wrapped at every
+    // rebuild): no partner is farther than this, and a row farther than this from every
+    // periodic face sees all its partners directly, without the minimum image.
+    [[nodiscard]] double image_margin() const noexcept {
+        return 2.0 * cutoff_.max_radius() + cutoff_.max_range() + 2.0 * neighbours_.skin();
+    }
+
+    // Blocks of consecutive rows of about equal cost. A pair within interaction range costs
+    // about twenty times a listed pair out of it (callgrind: ~300 against ~15 instructions), and
+    // a pair seen through a periodic face about as much again (its partner sits far away in the
+    // spatial order: a cache miss). With these weights the two blocks of the 30 600 bed take
+    // equal times (1.02:1, against 0.88:1 counting listed pairs, 2 threads 5 % faster). Judged at
+    // the positions of the build (restore_layout calls this before it puts the current positions
+    // back), so a restart gets the saved run's partition.
     void partition_blocks() {
         const HalfPairList& list = neighbours_.pairs();
         const std::size_t nb = config_.threads;
         blocks_.resize(nb);
         const std::size_t rows = list.rows();
-        const double per_block = static_cast<double>(list.size()) / static_cast<double>(nb);
+        std::vector<double> cost(rows + 1, 0.0); // cost[i]: rows [0, i)
+        if (nb > 1) {
+            constexpr double in_range_weight = 20.0, near_face_weight = 20.0;
+            const auto x = particles_.positions();
+            const auto radius = particles_.radii();
+            const auto type = particles_.types();
+            const double margin = image_margin();
+            for (std::size_t i = 0; i < rows; ++i) {
+                double row_cost = 0.0;
+                const double extra = boundary_.near_face(x[i], margin) ? near_face_weight : 0.0;
+                for (const std::uint32_t j : list.row(i)) {
+                    const double cut = radius[i] + radius[j] + cutoff_.range(type[i], type[j]);
+                    const bool in_range =
+                        boundary_.minimum_image(Vec3(x[i] - x[j])).squaredNorm() < cut * cut;
+                    row_cost += (in_range ? in_range_weight : 1.0) + extra;
+                }
+                cost[i + 1] = cost[i] + row_cost;
+            }
+        }
+        const double per_block = cost[rows] / static_cast<double>(nb);
         std::size_t row = 0;
         for (std::size_t b = 0; b < nb; ++b) {
             blocks_[b].row_begin = row;
             if (b + 1 == nb)
                 row = rows;
             else
-                while (row < rows && list.offsets[row] < per_block * static_cast<double>(b + 1))
+                while (row < rows && cost[row] < per_block * static_cast<double>(b + 1))
                     ++row;
             blocks_[b].row_end = row;
         }
+        parts_.resize(nb + 1);
+        for (std::size_t b = 0; b < nb; ++b)
+            parts_[b] = blocks_[b].row_begin;
+        parts_[nb] = rows;
         if (nb == 1)
             return;
         for (Block& block : blocks_) {
-            std::size_t lo = block.row_begin, hi = block.row_end;
+            block.foreign.clear();
             for (std::size_t k = list.offsets[block.row_begin]; k < list.offsets[block.row_end];
-                 ++k) {
-                lo = std::min<std::size_t>(lo, list.partners[k]);
-                hi = std::max<std::size_t>(hi, list.partners[k] + std::size_t{1});
-            }
-            block.spill_lo = lo;
-            block.spill_hi = hi;
-            block.force.resize(hi - lo);
-            block.torque.resize(hi - lo);
+                 ++k)
+                if (const std::uint32_t j = list.partners[k];
+                    j < block.row_begin || j >= block.row_end)
+                    block.foreign.push_back(j);
+            std::sort(block.foreign.begin(), block.foreign.end());
+            block.foreign.erase(std::unique(block.foreign.begin(), block.foreign.end()),
+                                block.foreign.end());
+            block.spill_lo = block.foreign.empty() ? 0 : block.foreign.front();
+            const std::size_t span =
+                block.foreign.empty() ? 0 : block.foreign.back() + std::size_t{1} - block.spill_lo;
+            block.force.resize(span);
+            block.torque.resize(span);
         }
     }
 
@@ -529,12 +573,15 @@ private:
             ASPERITY_OMP_PARALLEL(static_cast<int>(nb)) {
                 const auto tc = static_cast<std::size_t>(detail::thread_count());
                 const auto tn = static_cast<std::size_t>(detail::thread_number());
-                reset_forces(n * tn / tc, n * (tn + 1) / tc);
+                // Thread tn resets and reduces the particles of its blocks.
+                for (std::size_t b = tn; b < nb; b += tc)
+                    reset_forces(std::min(parts_[b], n), std::min(parts_[b + 1], n));
                 ASPERITY_OMP_BARRIER
                 for (std::size_t b = tn; b < nb; b += tc)
                     run_block<P>(b, observer);
                 ASPERITY_OMP_BARRIER
-                reduce_blocks(n * tn / tc, n * (tn + 1) / tc);
+                for (std::size_t b = tn; b < nb; b += tc)
+                    reduce_blocks(std::min(parts_[b], n), std::min(parts_[b + 1], n));
             }
         }
         energy_ = StepEnergy{};
@@ -571,26 +618,13 @@ private:
     void reduce_blocks(std::size_t begin, std::size_t end) noexcept {
         auto f = particles_.forces();
         auto tq = particles_.torques();
-        for (const Block& block : blocks_)
-            for_each_spill_range(block, begin, end, [&](std::size_t from, std::size_t to) {
-                for (std::size_t i = from; i < to; ++i) {
-                    f[i] += block.force[i - block.spill_lo];
-                    tq[i] += block.torque[i - block.spill_lo];
-                }
-            });
-    }
-    // f(from, to) for the parts of [begin, end) in the block's spill span but not its own rows.
-    template <class F>
-    static void for_each_spill_range(const Block& block, std::size_t begin, std::size_t end,
-                                     F&& f) {
-        const auto part = [&](std::size_t from, std::size_t to) {
-            from = std::max(from, begin);
-            to = std::min(to, end);
-            if (from < to)
-                f(from, to);
-        };
-        part(block.spill_lo, block.row_begin);
-        part(block.row_end, block.spill_hi);
+        for (const Block& block : blocks_) {
+            const auto from = std::lower_bound(block.foreign.begin(), block.foreign.end(), begin);
+            for (auto j = from; j != block.foreign.end() && *j < end; ++j) {
+                f[*j] += block.force[*j - block.spill_lo];
+                tq[*j] += block.torque[*j - block.spill_lo];
+            }
+        }
     }
 
     // Everything the pair kernel reads, gathered once per block as raw pointers and local
@@ -628,13 +662,10 @@ private:
     [[gnu::flatten]] void run_block(std::size_t b, Observer& observer) {
         Block& block = blocks_[b];
         const bool single = blocks_.size() == 1;
-        for_each_spill_range(
-            block, 0, particles_.total_count(), [&](std::size_t from, std::size_t to) {
-                std::fill(block.force.begin() + (from - block.spill_lo),
-                          block.force.begin() + (to - block.spill_lo), Vec3::Zero());
-                std::fill(block.torque.begin() + (from - block.spill_lo),
-                          block.torque.begin() + (to - block.spill_lo), Vec3::Zero());
-            });
+        for (const std::uint32_t j : block.foreign) {
+            block.force[j - block.spill_lo] = Vec3::Zero();
+            block.torque[j - block.spill_lo] = Vec3::Zero();
+        }
         const HalfPairList& list = neighbours_.pairs();
         const Kernel kernel{list.offsets.data(),
                             list.partners.data(),
@@ -659,18 +690,13 @@ private:
                             params_.type_count(),
                             config_.time_step,
                             boundary_};
-        // A listed pair is closer than its cut-off + skin at the build and each particle moved
-        // less than skin / 2 since (and is at most skin / 2 outside the box, which is wrapped
-        // at every rebuild): no partner is farther than this, and a row farther than this from
-        // every periodic face sees all its partners directly, without the minimum image.
-        const double image_margin =
-            2.0 * cutoff_.max_radius() + cutoff_.max_range() + 2.0 * neighbours_.skin();
+        const double margin = image_margin();
         StepEnergy energy;
         Worst worst;
         for (std::size_t i = block.row_begin; i < block.row_end; ++i) {
             if (kernel.offsets[i] == kernel.offsets[i + 1])
                 continue;
-            row<P>(kernel, i, kernel.boundary.near_face(kernel.x[i], image_margin), energy, worst,
+            row<P>(kernel, i, kernel.boundary.near_face(kernel.x[i], margin), energy, worst,
                    observer);
         }
         block.energy = energy;
@@ -740,11 +766,11 @@ private:
         c.torque[i] += tq_i;
     }
 
-    // Analytic walls. The particles are split into config.threads fixed ranges, as the
-    // integrator splits them (so each particle's data stays on the core that moves it); each
-    // range sums its own wall loads, energies and worst overlap and queues its history commits,
-    // and the ranges are merged in order: the result depends on the thread count only, not on
-    // the schedule, and an observed step (ranges run one after the other) matches an unobserved
+    // Analytic walls. The particles are split into the force blocks' parts (parts(), as the
+    // integrator splits them, so each particle's data stays on the core that moves it); each
+    // part sums its own wall loads, energies and worst overlap and queues its history commits,
+    // and the parts are merged in order: the result depends on the partition only, not on the
+    // schedule, and an observed step (parts run one after the other) matches an unobserved
     // one. A committing step then drops the wall contacts it did not see: a wall reports only
     // the points within reach, so a contact that left it is never reported inactive.
     template <ForcePass P, class Observer>
@@ -763,7 +789,8 @@ private:
                 w.loads = {};
                 w.energy = {};
                 w.worst = {};
-                surface_wall_range<P>(n * part / parts, n * (part + 1) / parts, w, observer);
+                surface_wall_range<P>(std::min(parts_[part], n), std::min(parts_[part + 1], n), w,
+                                      observer);
             };
             if (parts == 1 || observed || !detail::has_openmp) {
                 for (std::size_t part = 0; part < parts; ++part)
@@ -875,14 +902,21 @@ private:
     }
 
     // A non-finite velocity or force shows in the positions one step later; the sum costs one
-    // add per coordinate.
-    void check_finite() const {
+    // add per coordinate. Summed over parts() on their own threads: read by another core, the
+    // positions would be fetched back by the core that drifts them (one thread's drift took
+    // twice as long).
+    void check_finite() {
         const auto x = particles_.positions();
         const auto v = particles_.velocities();
-        double sum = 0.0;
-        for (std::size_t i = 0; i < particles_.owned_count(); ++i)
-            sum += x[i].sum();
-        if (std::isfinite(sum))
+        part_sums_.assign(parts_.size() - 1, 0.0);
+        detail::for_each_part(parts_, particles_.owned_count(),
+                              [&](std::size_t part, std::size_t begin, std::size_t end) {
+                                  double sum = 0.0;
+                                  for (std::size_t i = begin; i < end; ++i)
+                                      sum += x[i].sum();
+                                  part_sums_[part] = sum;
+                              });
+        if (std::ranges::all_of(part_sums_, [](double s) { return std::isfinite(s); }))
             return;
         for (Index i = 0; i < particles_.owned_count(); ++i)
             if (!x[i].allFinite() || !v[i].allFinite()) {
@@ -926,6 +960,8 @@ private:
     ContactHistory<state> history_;
     WallContactHistory<state> wall_history_;
     std::vector<Block> blocks_;
+    std::vector<std::size_t> parts_{0, 0}; // block boundaries (parts())
+    std::vector<double> part_sums_;        // check_finite's, one per part
     std::vector<WallPart> wall_parts_;
     std::vector<Index> prescribed_; // wall-group members, wrapped every step
     std::array<WallLoad, wall_count> wall_loads_{};

@@ -2,46 +2,68 @@
 // The two element-wise updates every integrator is made of, over the owned particles:
 //   kick:  v += h F / m,  omega += h T / I   (non-free particles have 1/m = 1/I = 0: unchanged)
 //   drift: x += h v (free particles), and the orientation when asked for
-// split over `threads` OpenMP threads (the result does not depend on it).
+// and both in one pass (a kick then a drift of each particle: one read of the store instead of
+// two). `parts` splits the particles over OpenMP threads (for_each_part; the result does not
+// depend on it).
 #include "asperity/dem/integrate/concepts.hpp"
 #include "asperity/dem/integrate/detail/orientation.hpp"
 #include "asperity/dem/simulation/detail/parallel.hpp"
 
 namespace asperity::dem::detail {
 
-inline void kick(ParticleStore& p, double h, std::size_t threads) noexcept {
-    const auto n = p.owned_count();
-    auto v = p.velocities();
-    auto w = p.angular_velocities();
-    const auto f = p.forces();
-    const auto t = p.torques();
-    const auto im = p.inverse_masses();
-    const auto ii = p.inverse_inertias();
-    ASPERITY_OMP_PARALLEL_FOR(threads)
-    for (std::size_t i = 0; i < n; ++i) {
+// The store's arrays, fetched once per pass.
+struct KickDriftArrays {
+    explicit KickDriftArrays(ParticleStore& p)
+        : x(p.positions()), v(p.velocities()), w(p.angular_velocities()), q(p.orientations()),
+          f(p.forces()), t(p.torques()), im(p.inverse_masses()), ii(p.inverse_inertias()),
+          motion(p.motions()) {}
+    std::span<Vec3> x, v, w;
+    std::span<Quat> q;
+    std::span<const Vec3> f, t;
+    std::span<const double> im, ii;
+    std::span<const Motion> motion;
+
+    [[gnu::always_inline]] void kick(std::size_t i, double h) const noexcept {
         v[i] += (h * im[i]) * f[i];
         w[i] += (h * ii[i]) * t[i];
     }
+    template <OrientationUpdate Orientation>
+    [[gnu::always_inline]] void drift(std::size_t i, double h) const noexcept {
+        if (motion[i] != Motion::free)
+            return;
+        x[i] += h * v[i];
+        if constexpr (Orientation == OrientationUpdate::integrate)
+            rotate_orientation(q[i], w[i], h);
+    }
+};
+
+inline void kick(ParticleStore& p, double h, Parts parts) noexcept {
+    const KickDriftArrays a(p);
+    for_each_part(parts, p.owned_count(), [&](std::size_t, std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i)
+            a.kick(i, h);
+    });
 }
 
 template <OrientationUpdate Orientation>
-void drift(ParticleStore& p, double h, std::size_t threads) noexcept {
-    const auto n = p.owned_count();
-    const auto motion = p.motions();
-    auto x = p.positions();
-    const auto v = p.velocities();
-    ASPERITY_OMP_PARALLEL_FOR(threads)
-    for (std::size_t i = 0; i < n; ++i)
-        if (motion[i] == Motion::free)
-            x[i] += h * v[i];
-    if constexpr (Orientation == OrientationUpdate::integrate) {
-        auto q = p.orientations();
-        const auto w = p.angular_velocities();
-        ASPERITY_OMP_PARALLEL_FOR(threads)
-        for (std::size_t i = 0; i < n; ++i)
-            if (motion[i] == Motion::free)
-                rotate_orientation(q[i], w[i], h);
-    }
+void drift(ParticleStore& p, double h, Parts parts) noexcept {
+    const KickDriftArrays a(p);
+    for_each_part(parts, p.owned_count(), [&](std::size_t, std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i)
+            a.drift<Orientation>(i, h);
+    });
+}
+
+/// A kick by h_kick, then a drift by h_drift, particle by particle.
+template <OrientationUpdate Orientation>
+void kick_drift(ParticleStore& p, double h_kick, double h_drift, Parts parts) noexcept {
+    const KickDriftArrays a(p);
+    for_each_part(parts, p.owned_count(), [&](std::size_t, std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            a.kick(i, h_kick);
+            a.drift<Orientation>(i, h_drift);
+        }
+    });
 }
 
 } // namespace asperity::dem::detail

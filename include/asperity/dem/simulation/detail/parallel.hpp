@@ -3,6 +3,10 @@
 // unknown-pragma warnings). With OpenMP, ASPERITY_OMP_PARALLEL(n) runs the next block on n
 // threads; the engine splits work by thread number itself, so the results never depend on
 // the OpenMP schedule.
+#include <algorithm>
+#include <cstddef>
+#include <span>
+
 #if defined(_OPENMP)
 #include <omp.h>
 #define ASPERITY_PRAGMA(x) _Pragma(#x)
@@ -41,6 +45,36 @@ inline constexpr bool has_openmp =
 #else
     return 1;
 #endif
+}
+
+/// Particle ranges for for_each_part: bounds of the parts, or empty for a single part.
+using Parts = std::span<const std::size_t>;
+
+/// Runs f(t, begin, end) for each part t = [bounds[t], bounds[t + 1]) of [0, n) (the last part
+/// runs to n), part t on OpenMP thread t (parts in order on one thread without OpenMP); bounds
+/// of one part or none: f(0, 0, n).
+/// The Simulation gives every per-particle pass the same parts as its force blocks, so each
+/// particle's data is written by one core only and stays in its cache.
+template <class F>
+void for_each_part(Parts bounds, std::size_t n, F&& f) {
+    const std::size_t parts = bounds.size() < 2 ? 1 : bounds.size() - 1;
+    const auto run = [&](std::size_t t) {
+        if (parts == 1)
+            return f(std::size_t{0}, std::size_t{0}, n);
+        const std::size_t end = t + 1 == parts ? n : std::min(bounds[t + 1], n);
+        const std::size_t begin = std::min(bounds[t], end);
+        f(t, begin, end);
+    };
+    if (parts == 1 || !has_openmp) {
+        for (std::size_t t = 0; t < parts; ++t)
+            run(t);
+        return;
+    }
+    ASPERITY_OMP_PARALLEL(static_cast<int>(parts)) {
+        const auto tc = static_cast<std::size_t>(thread_count());
+        for (auto t = static_cast<std::size_t>(thread_number()); t < parts; t += tc)
+            run(t);
+    }
 }
 
 } // namespace asperity::dem::detail
