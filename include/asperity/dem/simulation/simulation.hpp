@@ -493,7 +493,7 @@ private:
     // about twenty times a listed pair out of it (callgrind: ~300 against ~15 instructions), and
     // a pair seen through a periodic face about as much again (its partner sits far away in the
     // spatial order: a cache miss). With these weights the two blocks of the 30 600 bed take
-    // equal times (1.02:1, against 0.88:1 counting listed pairs, 2 threads 5 % faster). Judged at
+    // about equal times (1.02:1; 0.88:1 without the face term, and 2 threads 5 % slower). Judged at
     // the positions of the build (restore_layout calls this before it puts the current positions
     // back), so a restart gets the saved run's partition.
     void partition_blocks() {
@@ -501,58 +501,76 @@ private:
         const std::size_t nb = config_.threads;
         blocks_.resize(nb);
         const std::size_t rows = list.rows();
-        std::vector<double> cost(rows + 1, 0.0); // cost[i]: rows [0, i)
-        if (nb > 1) {
-            constexpr double in_range_weight = 20.0, near_face_weight = 20.0;
-            const auto x = particles_.positions();
-            const auto radius = particles_.radii();
-            const auto type = particles_.types();
-            const double margin = image_margin();
-            for (std::size_t i = 0; i < rows; ++i) {
-                double row_cost = 0.0;
-                const double extra = boundary_.near_face(x[i], margin) ? near_face_weight : 0.0;
-                for (const std::uint32_t j : list.row(i)) {
-                    const double cut = radius[i] + radius[j] + cutoff_.range(type[i], type[j]);
-                    const bool in_range =
-                        boundary_.minimum_image(Vec3(x[i] - x[j])).squaredNorm() < cut * cut;
-                    row_cost += (in_range ? in_range_weight : 1.0) + extra;
-                }
-                cost[i + 1] = cost[i] + row_cost;
-            }
-        }
-        const double per_block = cost[rows] / static_cast<double>(nb);
+        if (nb > 1)
+            measure_row_costs();
+        double total = 0.0;
+        for (std::size_t i = 0; i < rows && nb > 1; ++i)
+            total += row_cost_[i];
+        const double per_block = total / static_cast<double>(nb);
         std::size_t row = 0;
+        double before = 0.0; // cost of rows [0, row)
         for (std::size_t b = 0; b < nb; ++b) {
             blocks_[b].row_begin = row;
             if (b + 1 == nb)
                 row = rows;
             else
-                while (row < rows && cost[row] < per_block * static_cast<double>(b + 1))
-                    ++row;
+                for (; row < rows && before < per_block * static_cast<double>(b + 1); ++row)
+                    before += row_cost_[row];
             blocks_[b].row_end = row;
         }
         parts_.resize(nb + 1);
         for (std::size_t b = 0; b < nb; ++b)
             parts_[b] = blocks_[b].row_begin;
         parts_[nb] = rows;
-        if (nb == 1)
-            return;
-        for (Block& block : blocks_) {
-            block.foreign.clear();
-            for (std::size_t k = list.offsets[block.row_begin]; k < list.offsets[block.row_end];
-                 ++k)
-                if (const std::uint32_t j = list.partners[k];
-                    j < block.row_begin || j >= block.row_end)
-                    block.foreign.push_back(j);
-            std::sort(block.foreign.begin(), block.foreign.end());
-            block.foreign.erase(std::unique(block.foreign.begin(), block.foreign.end()),
-                                block.foreign.end());
-            block.spill_lo = block.foreign.empty() ? 0 : block.foreign.front();
-            const std::size_t span =
-                block.foreign.empty() ? 0 : block.foreign.back() + std::size_t{1} - block.spill_lo;
-            block.force.resize(span);
-            block.torque.resize(span);
-        }
+        if (nb > 1) // each block on the thread that will run it
+            detail::for_each_part(parts_, rows, [&](std::size_t b, std::size_t, std::size_t) {
+                find_foreign(blocks_[b]);
+            });
+    }
+
+    // row_cost_[i] for every row, split over the current parts (a flowing system rebuilds
+    // every few hundred steps; each row's cost is independent of the split).
+    void measure_row_costs() {
+        constexpr double in_range_weight = 20.0, through_face_weight = 20.0;
+        const HalfPairList& list = neighbours_.pairs();
+        row_cost_.resize(list.rows());
+        const auto x = particles_.positions();
+        const auto radius = particles_.radii();
+        const auto type = particles_.types();
+        const double margin = image_margin();
+        detail::for_each_part(
+            parts_, list.rows(), [&](std::size_t, std::size_t begin, std::size_t end) {
+                for (std::size_t i = begin; i < end; ++i) {
+                    double cost = 0.0;
+                    const bool near_face = boundary_.near_face(x[i], margin);
+                    for (const std::uint32_t j : list.row(i)) {
+                        const double cut = radius[i] + radius[j] + cutoff_.range(type[i], type[j]);
+                        const Vec3 direct = x[i] - x[j];
+                        const Vec3 branch = near_face ? boundary_.minimum_image(direct) : direct;
+                        cost += branch.squaredNorm() < cut * cut ? in_range_weight : 1.0;
+                        if (branch != direct)
+                            cost += through_face_weight;
+                    }
+                    row_cost_[i] = cost;
+                }
+            });
+    }
+
+    // The partners of the block's rows outside them, ascending, and its spill buffers.
+    void find_foreign(Block& block) const {
+        const HalfPairList& list = neighbours_.pairs();
+        block.foreign.clear();
+        for (std::size_t k = list.offsets[block.row_begin]; k < list.offsets[block.row_end]; ++k)
+            if (const std::uint32_t j = list.partners[k]; j < block.row_begin || j >= block.row_end)
+                block.foreign.push_back(j);
+        std::sort(block.foreign.begin(), block.foreign.end());
+        block.foreign.erase(std::unique(block.foreign.begin(), block.foreign.end()),
+                            block.foreign.end());
+        block.spill_lo = block.foreign.empty() ? 0 : block.foreign.front();
+        const std::size_t span =
+            block.foreign.empty() ? 0 : block.foreign.back() + std::size_t{1} - block.spill_lo;
+        block.force.resize(span);
+        block.torque.resize(span);
     }
 
     template <ForcePass P, class Observer>
@@ -962,6 +980,7 @@ private:
     std::vector<Block> blocks_;
     std::vector<std::size_t> parts_{0, 0}; // block boundaries (parts())
     std::vector<double> part_sums_;        // check_finite's, one per part
+    std::vector<double> row_cost_;         // partition_blocks's estimate per row
     std::vector<WallPart> wall_parts_;
     std::vector<Index> prescribed_; // wall-group members, wrapped every step
     std::array<WallLoad, wall_count> wall_loads_{};
