@@ -33,3 +33,28 @@ TEST_CASE("morton_order is a permutation that brings neighbouring cells together
         CHECK(p.position(k).maxCoeff() <= 1.0);
     CHECK_THROWS_AS((void)morton_order(p, 0.0), InvalidParameter);
 }
+
+TEST_CASE("morton_order with slabs: slab-major, equal counts, Morton order within each slab") {
+    ParticleStore p;
+    for (int k = 63; k >= 0; --k) // a 4 x 4 x 4 lattice, reverse x-fastest order
+        p.add({.radius = 0.4, .density = 1.0, .position = Vec3(k % 4, (k / 4) % 4, k / 16)});
+    for (const int axis : {0, 1, 2}) {
+        CAPTURE(axis);
+        ParticleStore q = p;
+        q.reorder(morton_order(q, 1.0, Slabs{2, axis}));
+        // Slab 0 is the half with coordinate 0 or 1 along the axis, slab 1 the other half.
+        for (ParticleStore::Index k = 0; k < 64; ++k)
+            CHECK((q.position(k)[axis] <= 1.0) == (k < 32));
+        // Within slab 0 the curve still starts with the 2 x 2 x 2 corner block.
+        for (ParticleStore::Index k = 0; k < 8; ++k)
+            CHECK(q.position(k).maxCoeff() <= 1.0);
+    }
+    // Four slabs along z: one lattice layer each.
+    ParticleStore q = p;
+    q.reorder(morton_order(q, 1.0, Slabs{4, 2}));
+    for (ParticleStore::Index k = 0; k < 64; ++k)
+        CHECK(q.position(k).z() == double(k / 16));
+    // One slab is the plain Morton order.
+    CHECK(morton_order(p, 1.0, Slabs{1, 0}) == morton_order(p, 1.0));
+    CHECK_THROWS_AS((void)morton_order(p, 1.0, Slabs{2, 3}), InvalidParameter);
+}

@@ -33,12 +33,23 @@ namespace detail {
     return detail::spread_bits(a) | detail::spread_bits(b) << 1 | detail::spread_bits(c) << 2;
 }
 
+/// Slabs for morton_order: `count` slabs of about equal particle numbers along `axis` (0, 1, 2).
+struct Slabs {
+    std::size_t count = 1;
+    int axis = 2;
+};
+
 /// The permutation that sorts the owned particles along the Morton curve of cells of edge
-/// `cell_size` [m] (> 0; the typical particle diameter is a good choice). Ties keep the
-/// current order, so the result is deterministic.
-[[nodiscard]] inline std::vector<ParticleStore::Index> morton_order(const ParticleStore& p,
-                                                                    double cell_size) {
+/// `cell_size` [m] (> 0; the typical particle diameter is a good choice). With slabs.count > 1
+/// the order is slab-major (slab 0 first, Morton order within each slab): the Simulation cuts
+/// its force blocks into consecutive index ranges, and slabs give those one flat interface
+/// each, where a cut through the Morton curve alone has a ragged one (the 30 600 bed: 3 413
+/// particles read across the cut, against ~1 000 for a plane). Ties keep the current order, so
+/// the result is deterministic.
+[[nodiscard]] inline std::vector<ParticleStore::Index>
+morton_order(const ParticleStore& p, double cell_size, Slabs slabs = {}) {
     check::positive("cell_size", cell_size, "m");
+    check::in_range("Slabs::axis", slabs.axis, 0, 2);
     const std::size_t n = p.owned_count();
     std::vector<ParticleStore::Index> order(n);
     if (n == 0)
@@ -46,16 +57,36 @@ namespace detail {
     Vec3 lo = p.position(0);
     for (ParticleStore::Index i = 1; i < n; ++i)
         lo = lo.cwiseMin(p.position(i));
-    std::vector<std::pair<std::uint64_t, ParticleStore::Index>> keyed(n);
+    // Slab boundaries: the coordinates of every (n / count)-th particle along the axis.
+    std::vector<double> along(n);
+    for (ParticleStore::Index i = 0; i < n; ++i)
+        along[i] = p.position(i)[slabs.axis];
+    std::vector<double> bounds;
+    for (std::size_t s = 1; s < std::max<std::size_t>(slabs.count, 1); ++s) {
+        std::vector<double> sorted = along;
+        const auto kth = sorted.begin() + static_cast<std::ptrdiff_t>(n * s / slabs.count);
+        std::nth_element(sorted.begin(), kth, sorted.end());
+        bounds.push_back(*kth);
+    }
+    struct Keyed {
+        std::size_t slab;
+        std::uint64_t key;
+        ParticleStore::Index index;
+        auto operator<=>(const Keyed&) const = default;
+    };
+    std::vector<Keyed> keyed(n);
     for (ParticleStore::Index i = 0; i < n; ++i) {
         const Vec3 c = (p.position(i) - lo) / cell_size;
-        keyed[i] = {morton_key(static_cast<std::uint64_t>(c.x()), static_cast<std::uint64_t>(c.y()),
+        const auto slab = static_cast<std::size_t>(
+            std::upper_bound(bounds.begin(), bounds.end(), along[i]) - bounds.begin());
+        keyed[i] = {slab,
+                    morton_key(static_cast<std::uint64_t>(c.x()), static_cast<std::uint64_t>(c.y()),
                                static_cast<std::uint64_t>(c.z())),
                     i};
     }
     std::sort(keyed.begin(), keyed.end());
     for (std::size_t k = 0; k < n; ++k)
-        order[k] = keyed[k].second;
+        order[k] = keyed[k].index;
     return order;
 }
 

@@ -456,12 +456,40 @@ private:
         history_.detach(neighbours_.pairs(), particles_);
         const std::uint64_t builds = rebuilds_++;
         if (config_.sort_interval > 0 && builds % config_.sort_interval == 0) {
-            particles_.reorder(morton_order(particles_, 2.0 * cutoff_.max_radius()));
+            particles_.reorder(
+                morton_order(particles_, 2.0 * cutoff_.max_radius(), slabs_for_blocks()));
             bind_walls();
         }
         build_neighbours();
         history_.attach(neighbours_.pairs(), particles_);
         partition_blocks();
+    }
+
+    // One slab per force block, cut across the axis with the smallest interface: the area
+    // across it (from the particles' extent), doubled on a periodic axis, whose cut has a second
+    // interface at the periodic face. The 30 600 bed (20 d x 20 d x 65 d) is cut in z, the
+    // flat 3 400 bed in x.
+    [[nodiscard]] Slabs slabs_for_blocks() const {
+        Slabs slabs{config_.threads, 2};
+        const std::size_t n = particles_.owned_count();
+        if (slabs.count == 1 || n == 0)
+            return slabs;
+        Vec3 lo = particles_.position(0), hi = lo;
+        for (Index i = 1; i < n; ++i) {
+            lo = lo.cwiseMin(particles_.position(i));
+            hi = hi.cwiseMax(particles_.position(i));
+        }
+        const Vec3 extent = hi - lo;
+        double best = std::numeric_limits<double>::infinity();
+        for (int a = 2; a >= 0; --a) { // ties go to z, then y
+            const double area =
+                extent[(a + 1) % 3] * extent[(a + 2) % 3] * (boundary_.is_periodic(a) ? 2.0 : 1.0);
+            if (area < best) {
+                best = area;
+                slabs.axis = a;
+            }
+        }
+        return slabs;
     }
 
     // Structures that can split their check over parts() and their build over threads get
