@@ -57,32 +57,37 @@ morton_order(const ParticleStore& p, double cell_size, Slabs slabs = {}) {
     Vec3 lo = p.position(0);
     for (ParticleStore::Index i = 1; i < n; ++i)
         lo = lo.cwiseMin(p.position(i));
-    // Slab boundaries: the coordinates of every (n / count)-th particle along the axis.
-    std::vector<double> along(n);
-    for (ParticleStore::Index i = 0; i < n; ++i)
-        along[i] = p.position(i)[slabs.axis];
+    // Slab boundaries: the coordinates of every (n / count)-th particle along the axis (no
+    // extra arrays for one slab: the sort's peak memory is part of the per-particle budget).
     std::vector<double> bounds;
-    for (std::size_t s = 1; s < std::max<std::size_t>(slabs.count, 1); ++s) {
-        std::vector<double> sorted = along;
-        const auto kth = sorted.begin() + static_cast<std::ptrdiff_t>(n * s / slabs.count);
-        std::nth_element(sorted.begin(), kth, sorted.end());
-        bounds.push_back(*kth);
+    if (slabs.count > 1) {
+        std::vector<double> along(n);
+        for (ParticleStore::Index i = 0; i < n; ++i)
+            along[i] = p.position(i)[slabs.axis];
+        for (std::size_t s = 1; s < slabs.count; ++s) {
+            const auto kth = along.begin() + static_cast<std::ptrdiff_t>(n * s / slabs.count);
+            std::nth_element(along.begin(), kth, along.end());
+            bounds.push_back(*kth);
+        }
+        std::sort(bounds.begin(), bounds.end());
     }
-    struct Keyed {
-        std::size_t slab;
+    struct Keyed { // 16 bytes; ordered by slab, then curve, then current index
         std::uint64_t key;
+        std::uint32_t slab;
         ParticleStore::Index index;
-        auto operator<=>(const Keyed&) const = default;
+        bool operator<(const Keyed& o) const noexcept {
+            return slab != o.slab ? slab < o.slab : key != o.key ? key < o.key : index < o.index;
+        }
     };
     std::vector<Keyed> keyed(n);
     for (ParticleStore::Index i = 0; i < n; ++i) {
-        const Vec3 c = (p.position(i) - lo) / cell_size;
-        const auto slab = static_cast<std::size_t>(
-            std::upper_bound(bounds.begin(), bounds.end(), along[i]) - bounds.begin());
-        keyed[i] = {slab,
-                    morton_key(static_cast<std::uint64_t>(c.x()), static_cast<std::uint64_t>(c.y()),
+        const Vec3 x = p.position(i);
+        const Vec3 c = (x - lo) / cell_size;
+        const auto slab = static_cast<std::uint32_t>(
+            std::upper_bound(bounds.begin(), bounds.end(), x[slabs.axis]) - bounds.begin());
+        keyed[i] = {morton_key(static_cast<std::uint64_t>(c.x()), static_cast<std::uint64_t>(c.y()),
                                static_cast<std::uint64_t>(c.z())),
-                    i};
+                    slab, i};
     }
     std::sort(keyed.begin(), keyed.end());
     for (std::size_t k = 0; k < n; ++k)
