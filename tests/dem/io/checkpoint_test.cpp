@@ -125,15 +125,7 @@ TEST_CASE("a restarted run continues bit for bit") {
 
     CHECK(restarted.time() == reference.time());
     CHECK(restarted.step_count() == reference.step_count());
-    const ParticleStore &a = reference.particles(), &b = restarted.particles();
-    REQUIRE(a.owned_count() == b.owned_count());
-    std::size_t differing = 0;
-    for (ParticleStore::Index i = 0; i < a.owned_count(); ++i) {
-        const auto j = *b.index_of(a.id(i));
-        differing += a.position(i) != b.position(j) || a.velocity(i) != b.velocity(j) ||
-                     a.angular_velocity(i) != b.angular_velocity(j);
-    }
-    CHECK(differing == 0);
+    CHECK(differing(reference, restarted) == 0);
     CHECK(reference.pair_history().active_count() == restarted.pair_history().active_count());
 }
 

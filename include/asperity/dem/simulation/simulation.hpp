@@ -35,6 +35,7 @@
 #include <concepts>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <span>
 #include <sstream>
 #include <string>
@@ -531,9 +532,8 @@ private:
         const std::size_t rows = list.rows();
         if (nb > 1)
             measure_row_costs();
-        double total = 0.0;
-        for (std::size_t i = 0; i < rows && nb > 1; ++i)
-            total += row_cost_[i];
+        const double total =
+            nb > 1 ? std::accumulate(row_cost_.begin(), row_cost_.end(), 0.0) : 0.0;
         const double per_block = total / static_cast<double>(nb);
         std::size_t row = 0;
         double before = 0.0; // cost of rows [0, row)
@@ -826,29 +826,18 @@ private:
             constexpr bool observed = requires(Observer & o, const ContactRecord<result>& r) {
                 o.on_contact(r);
             };
-            const std::size_t parts = config_.threads;
-            const std::size_t n = particles_.owned_count();
-            wall_parts_.resize(parts);
-            const auto run = [&](std::size_t part) {
-                WallPart& w = wall_parts_[part];
-                w.commits.clear(); // keeps its capacity
-                w.loads = {};
-                w.energy = {};
-                w.worst = {};
-                surface_wall_range<P>(std::min(parts_[part], n), std::min(parts_[part + 1], n), w,
-                                      observer);
-            };
-            if (parts == 1 || observed || !detail::has_openmp) {
-                for (std::size_t part = 0; part < parts; ++part)
-                    run(part);
-            } else {
-                ASPERITY_OMP_PARALLEL(static_cast<int>(parts)) {
-                    const auto tc = static_cast<std::size_t>(detail::thread_count());
-                    for (auto part = static_cast<std::size_t>(detail::thread_number());
-                         part < parts; part += tc)
-                        run(part);
-                }
-            }
+            wall_parts_.resize(parts_.size() - 1);
+            detail::for_each_part(
+                parts_, particles_.owned_count(),
+                [&](std::size_t part, std::size_t begin, std::size_t end) {
+                    WallPart& w = wall_parts_[part];
+                    w.commits.clear(); // keeps its capacity
+                    w.loads = {};
+                    w.energy = {};
+                    w.worst = {};
+                    surface_wall_range<P>(begin, end, w, observer);
+                },
+                !observed);
             // (particle walls' entries are measured afterwards: measure_particle_walls)
             wall_loads_ = {};
             for (const WallPart& w : wall_parts_) {

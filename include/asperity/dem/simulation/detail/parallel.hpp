@@ -51,12 +51,13 @@ inline constexpr bool has_openmp =
 using Parts = std::span<const std::size_t>;
 
 /// Runs f(t, begin, end) for each part t = [bounds[t], bounds[t + 1]) of [0, n) (the last part
-/// runs to n), part t on OpenMP thread t (parts in order on one thread without OpenMP); bounds
-/// of one part or none: f(0, 0, n).
+/// runs to n), part t on OpenMP thread t (parts in order on one thread without OpenMP or with
+/// parallel == false: the same parts, so the same result); bounds of one part or none:
+/// f(0, 0, n).
 /// The Simulation gives every per-particle pass the same parts as its force blocks, so each
 /// particle's data is written by one core only and stays in its cache.
 template <class F>
-void for_each_part(Parts bounds, std::size_t n, F&& f) {
+void for_each_part(Parts bounds, std::size_t n, F&& f, bool parallel = true) {
     const std::size_t parts = bounds.size() < 2 ? 1 : bounds.size() - 1;
     const auto run = [&](std::size_t t) {
         if (parts == 1)
@@ -65,7 +66,7 @@ void for_each_part(Parts bounds, std::size_t n, F&& f) {
         const std::size_t begin = std::min(bounds[t], end);
         f(t, begin, end);
     };
-    if (parts == 1 || !has_openmp) {
+    if (parts == 1 || !parallel || !has_openmp) {
         for (std::size_t t = 0; t < parts; ++t)
             run(t);
         return;
