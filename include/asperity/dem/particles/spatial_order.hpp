@@ -44,8 +44,8 @@ struct Slabs {
 /// the order is slab-major (slab 0 first, Morton order within each slab): the Simulation cuts
 /// its force blocks into consecutive index ranges, and slabs give those one flat interface
 /// each, where a cut through the Morton curve alone has a ragged one (the 30 600 bed: 3 413
-/// particles read across the cut, against ~1 000 for a plane). Ties keep the current order, so
-/// the result is deterministic.
+/// particles read across the cut, against ~1 000 estimated for a plane). Ties keep the current
+/// order, so the result is deterministic.
 [[nodiscard]] inline std::vector<ParticleStore::Index>
 morton_order(const ParticleStore& p, double cell_size, Slabs slabs = {}) {
     check::positive("cell_size", cell_size, "m");
