@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <sstream>
 #include <string>
 
 namespace asperity::examples {
@@ -30,13 +31,15 @@ struct RunOptions {
 };
 
 /// An n-alkane slit in contact with a reservoir: --species, --temperature [K], --pressure [Pa]
-/// (fugacity by Peng-Robinson), --fugacity [Pa] (overrides --pressure when > 0), --unit-cells.
+/// (fugacity by Peng-Robinson), --fugacity [Pa] (overrides --pressure when > 0), --unit-cells,
+/// --cutoff [Å] (every LJ term truncated there, not shifted; the seed is silent, 12 Å default).
 struct SlitOptions {
     std::string species = "pentane";
     double temperature_K = 300.0;
     double pressure_Pa = 1.0e4;
     double fugacity_Pa = 0.0;
     std::size_t unit_cells = 1;
+    double cutoff_A = 12.0;
 
     void add_to(CLI::App& app) {
         app.add_option("--species", species, "ethane ... pentadecane");
@@ -45,6 +48,9 @@ struct SlitOptions {
                        "reservoir pressure [Pa] (fugacity by Peng-Robinson)");
         app.add_option("--fugacity", fugacity_Pa, "reservoir fugacity [Pa] (overrides --pressure)");
         app.add_option("--unit-cells", unit_cells, "slit unit cells of 34.104 x 39.380 Å");
+        app.add_option("--cutoff", cutoff_A,
+                       "LJ truncation radius [Å] of every term (not shifted; at most half the "
+                       "smallest lateral cell length)");
     }
     [[nodiscard]] bool fugacity_given() const { return fugacity_Pa > 0.0; }
     [[nodiscard]] mc::GrandCanonical reservoir() const {
@@ -54,7 +60,7 @@ struct SlitOptions {
     }
     /// The seed's slit (mc::alkane_slit) of height_A [Å] between the inner carbon layers.
     [[nodiscard]] mc::AlkaneSlit slit(double height_A) const {
-        return mc::alkane_slit(species, height_A, unit_cells);
+        return mc::alkane_slit(species, height_A, unit_cells, cutoff_A);
     }
     /// The keys every reservoir example prints: species, temperature_K, fugacity [Pa] of the
     /// ensemble `used` (made by reservoir()).
@@ -62,6 +68,14 @@ struct SlitOptions {
         out["species"] = species;
         out["temperature_K"] = temperature_K;
         out["fugacity"] = used.fugacity_Pa();
+        out["cutoff_A"] = cutoff_A;
+    }
+    /// The model line of the JSON output.
+    [[nodiscard]] std::string model_description(std::size_t trials) const {
+        std::ostringstream m;
+        m << "LJ truncated at " << cutoff_A
+          << " Å, not shifted, no tail correction; graphite grids; k = " << trials;
+        return m.str();
     }
 };
 

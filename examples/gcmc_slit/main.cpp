@@ -85,9 +85,7 @@ int main(int argc, char** argv) {
                     sampler.counters()[i].acceptance();
         out["acceptance"] = acceptance;
         out["moves_per_second"] = cpu_s > 0.0 ? static_cast<double>(run.moves) / cpu_s : 0.0;
-        out["model"] =
-            "LJ truncated at 12 Å, not shifted, no tail correction; graphite grids; k = " +
-            std::to_string(trials);
+        out["model"] = options.model_description(trials);
         if (!plot.empty() && profile.samples() > 0) {
             examples::Series s{"site density", {}, {}};
             for (std::size_t b = 0; b < profile.bins(); ++b) {

@@ -73,6 +73,7 @@ int main(int argc, char** argv) {
         });
         nlohmann::json out;
         options.add_json(out, ensemble);
+        out["model"] = options.model_description(10);
         out["initial_gap_A"] = gap_A;
         out["load_Pa"] = load_Pa;
         out["gap_mean"] = gap.mean();

@@ -678,6 +678,7 @@ private:
     struct Kernel {
         const std::uint32_t* offsets;
         const std::uint32_t* partners;
+        std::uint32_t last_pair; // partners[last_pair] is the list's last entry
         state* states;
         std::uint8_t* active;
         const Vec3* x;
@@ -715,6 +716,7 @@ private:
         const HalfPairList& list = neighbours_.pairs();
         const Kernel kernel{list.offsets.data(),
                             list.partners.data(),
+                            static_cast<std::uint32_t>(std::max<std::size_t>(list.size(), 1) - 1),
                             history_.states().data(),
                             history_.active().data(),
                             particles_.positions().data(),
@@ -749,6 +751,20 @@ private:
         block.worst = worst;
     }
 
+    // A partner's data is wherever the spatial order put it, and beyond a few thousand
+    // particles mostly not in L1/L2, where no hardware prefetcher can guess it: requested this
+    // many pairs ahead (across row ends), its lines arrive while the pairs before it are
+    // computed. 8 beat 4 and 16; the 8-byte arrays (radius, 1/m) hold 8 particles per line and
+    // gain nothing (docs/engine-core.md, Performance).
+    static constexpr std::uint32_t prefetch_distance = 8;
+    [[gnu::always_inline]] static void prefetch_partner(const Kernel& c, std::uint32_t j) noexcept {
+        __builtin_prefetch(c.x + j);
+        __builtin_prefetch(c.v + j);
+        __builtin_prefetch(c.w + j);
+        __builtin_prefetch(c.force + j, 1);
+        __builtin_prefetch(c.torque + j, 1);
+    }
+
     // One row: particle i against its listed partners.
     template <ForcePass P, class Observer>
     [[gnu::always_inline]] inline void row(const Kernel c, std::size_t i, bool minimum_image,
@@ -764,6 +780,7 @@ private:
         const std::uint32_t end = c.offsets[i + 1];
         for (std::uint32_t k = c.offsets[i]; k < end; ++k) {
             const std::uint32_t j = c.partners[k];
+            prefetch_partner(c, c.partners[std::min(k + prefetch_distance, c.last_pair)]);
             Vec3 branch = x_i - c.x[j];
             if (minimum_image) // the same for the whole row: predicted
                 branch = c.boundary.minimum_image(branch);
