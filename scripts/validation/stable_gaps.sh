@@ -56,7 +56,7 @@ def zeros(column):
         if b[0] - a[0] > 0.5 or not (p0 > 0.0 >= p1):
             continue  # neighbours only, stable crossings (dP/dh < 0) only
         h = h0 + p0 * (h1 - h0) / (p0 - p1)
-        # dh/dp0 = (h1 - h0) p1' ... propagate both errors through the interpolation
+        # h = h0 + p0 (h1 - h0) / (p0 - p1): both pressures' errors through its derivatives
         d0 = (h1 - h0) * (-p1) / (p0 - p1) ** 2
         d1 = (h1 - h0) * p0 / (p0 - p1) ** 2
         found.append((h, math.hypot(d0 * e0, d1 * e1)))
