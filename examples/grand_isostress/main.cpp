@@ -36,7 +36,8 @@ int main(int argc, char** argv) {
     try {
         const mc::GrandCanonical ensemble = options.reservoir();
         auto system = options.slit(gap_A);
-        const auto mix = mc::seed_isostress_mix(system.species());
+        constexpr std::size_t trials = 10; // the seed's k
+        const auto mix = mc::seed_isostress_mix(system.species(), trials);
         mc::Sampler sampler(mc::GrandIsostress(ensemble, load_Pa), mix, std::move(system),
                             run.seed);
         constexpr std::size_t gap_move = 5;
@@ -73,7 +74,7 @@ int main(int argc, char** argv) {
         });
         nlohmann::json out;
         options.add_json(out, ensemble);
-        out["model"] = options.model_description(10);
+        out["model"] = options.model_description(trials);
         out["initial_gap_A"] = gap_A;
         out["load_Pa"] = load_Pa;
         out["gap_mean"] = gap.mean();

@@ -52,11 +52,12 @@ seed = [(7.48, "7.42 ± 0.09, 7.48 ± 0.09"), (11.62, "11.61 ± 0.15, 11.65 ± 0
 def zeros(column):
     found = []
     for a, b in zip(rows, rows[1:]):
-        (h0, p0, e0), (h1, p1, e1) = (a[0], a[column], a[column + 1]), (b[0], b[column], b[column + 1])
-        if b[0] - a[0] > 0.5 or not (p0 > 0.0 >= p1):
+        h0, p0, e0 = a[0], a[column], a[column + 1]
+        h1, p1, e1 = b[0], b[column], b[column + 1]
+        if h1 - h0 > 0.5 or not (p0 > 0.0 >= p1):
             continue  # neighbours only, stable crossings (dP/dh < 0) only
         h = h0 + p0 * (h1 - h0) / (p0 - p1)
-        # h = h0 + p0 (h1 - h0) / (p0 - p1): both pressures' errors through its derivatives
+        # the errors of p0 and p1 through dh/dp0 and dh/dp1
         d0 = (h1 - h0) * (-p1) / (p0 - p1) ** 2
         d1 = (h1 - h0) * p0 / (p0 - p1) ** 2
         found.append((h, math.hypot(d0 * e0, d1 * e1)))
