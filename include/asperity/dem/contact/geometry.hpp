@@ -3,6 +3,7 @@
 // Conventions (docs/conventions.md): particle i and particle j (or a wall); the unit normal
 // points from j to i; overlap alpha = R_i + R_j - |x_i - x_j| is positive in contact and the
 // surface gap is z = -alpha; alpha_dot > 0 on approach; a repulsive normal force is positive.
+#include "asperity/core/inline.hpp"
 #include "asperity/core/vector.hpp"
 
 #include <cmath>
@@ -46,7 +47,7 @@ struct BodyState {
 
 /// Geometry between two spheres from their centres; `branch` is x_i - x_j already reduced by the
 /// minimum-image convention (so periodic images are the caller's business).
-[[nodiscard]] inline ContactGeometry sphere_sphere(const Vec3& branch, const BodyState& i,
+[[nodiscard]] ASPERITY_HOT_INLINE ContactGeometry sphere_sphere(const Vec3& branch, const BodyState& i,
                                                    const BodyState& j, double dt) noexcept {
     ContactGeometry g;
     const double distance = branch.norm();

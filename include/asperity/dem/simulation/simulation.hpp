@@ -738,15 +738,9 @@ private:
                             params_.type_count(),
                             config_.time_step,
                             boundary_};
-        const double margin = image_margin();
         StepEnergy energy;
         Worst worst;
-        for (std::size_t i = block.row_begin; i < block.row_end; ++i) {
-            if (kernel.offsets[i] == kernel.offsets[i + 1])
-                continue;
-            row<P>(kernel, i, kernel.boundary.near_face(kernel.x[i], margin), energy, worst,
-                   observer);
-        }
+        sift_block<P>(kernel, block.row_begin, block.row_end, energy, worst, observer);
         block.energy = energy;
         block.worst = worst;
     }
@@ -757,6 +751,8 @@ private:
     // computed. 8 beat 4 and 16; the 8-byte arrays (radius, 1/m) hold 8 particles per line and
     // gain nothing (docs/engine-core.md, Performance).
     static constexpr std::uint32_t prefetch_distance = 8;
+    // Listed pairs sifted at a time by sift_block.
+    static constexpr std::uint32_t sift_chunk = 64;
     [[gnu::always_inline]] static void prefetch_partner(const Kernel& c, std::uint32_t j) noexcept {
         __builtin_prefetch(c.x + j);
         __builtin_prefetch(c.v + j);
@@ -765,68 +761,94 @@ private:
         __builtin_prefetch(c.torque + j, 1);
     }
 
-    // One row: particle i against its listed partners.
+    // One listed pair within interaction range, found by sift_block.
+    struct Near {
+        std::uint32_t k; // index into the list
+        std::uint32_t i; // row
+        Vec3 branch;     // x_i - x_j, minimum image
+    };
+
+    // The rows [row_begin, row_end), in chunks of sift_chunk listed pairs, each in two passes.
+    // Pass 1 finds the pairs within range without a branch on the outcome: whether a listed
+    // partner touches is a coin toss the predictor loses, and a mispredicted branch there would
+    // discard the overlapping work of the contacts after it. Pass 2 evaluates the pairs found,
+    // across row ends, with no unpredictable branch between one contact and the next.
     template <ForcePass P, class Observer>
-    [[gnu::always_inline]] inline void row(const Kernel c, std::size_t i, bool minimum_image,
-                                           StepEnergy& energy, Worst& worst, Observer& observer) {
-        const Vec3 x_i = c.x[i];
-        const double r_i = c.radius[i];
-        const double inverse_mass_i = c.inverse_mass[i];
-        const params* param_row = c.param_table + c.type[i] * c.types;
-        const double* range_row = c.range_table + c.type[i] * c.types;
-        const BodyState body_i{x_i, c.v[i], c.w[i], r_i, c.mass[i]};
-        Vec3 f_i = Vec3::Zero();
-        Vec3 tq_i = Vec3::Zero();
-        const std::uint32_t end = c.offsets[i + 1];
-        for (std::uint32_t k = c.offsets[i]; k < end; ++k) {
-            const std::uint32_t j = c.partners[k];
-            prefetch_partner(c, c.partners[std::min(k + prefetch_distance, c.last_pair)]);
-            Vec3 branch = x_i - c.x[j];
-            if (minimum_image) // the same for the whole row: predicted
-                branch = c.boundary.minimum_image(branch);
-            const double r_j = c.radius[j];
-            const std::uint32_t t_j = c.type[j];
-            const double cut = r_i + r_j + range_row[t_j];
-            if (branch.squaredNorm() >= cut * cut) {
+    [[gnu::always_inline]] inline void sift_block(const Kernel& c, std::size_t row_begin,
+                                                  std::size_t row_end, StepEnergy& energy,
+                                                  Worst& worst, Observer& observer) {
+        const double margin = image_margin();
+        const std::uint32_t pairs_end = c.offsets[row_end];
+        std::uint32_t i = static_cast<std::uint32_t>(row_begin);
+        std::uint32_t row_end_k = c.offsets[i + 1];
+        bool minimum_image = c.boundary.near_face(c.x[i], margin);
+        std::array<Near, sift_chunk> near;
+        for (std::uint32_t first = c.offsets[row_begin]; first < pairs_end; first += sift_chunk) {
+            const std::uint32_t last = std::min(first + sift_chunk, pairs_end);
+            std::uint32_t n = 0;
+            for (std::uint32_t k = first; k < last; ++k) {
+                while (k == row_end_k) { // next non-empty row
+                    row_end_k = c.offsets[++i + 1];
+                    minimum_image = c.boundary.near_face(c.x[i], margin);
+                }
+                const std::uint32_t j = c.partners[k];
+                prefetch_partner(c, c.partners[std::min(k + prefetch_distance, c.last_pair)]);
+                Vec3 branch = c.x[i] - c.x[j];
+                if (minimum_image) // the same for the whole row: predicted
+                    branch = c.boundary.minimum_image(branch);
+                const double cut =
+                    c.radius[i] + c.radius[j] + c.range_table[c.type[i] * c.types + c.type[j]];
+                const bool inside = branch.squaredNorm() < cut * cut;
+                near[n] = {k, i, branch};
+                n += inside;
                 if constexpr (P.commit) {
-                    if (c.active[k]) { // left interaction range: drop the history
+                    if (c.active[k] & !inside) { // left interaction range: drop the history
                         c.active[k] = 0;
                         c.states[k] = state{};
                     }
                 }
-                continue;
             }
-            const BodyState body_j{c.x[j], c.v[j], c.w[j], r_j, c.mass[j]};
-            ContactGeometry g = sphere_sphere(branch, body_i, body_j, c.dt);
-            // Wall particles (inverse mass 0) are infinitely massive: m* = m of the other.
-            g.effective_mass = 1.0 / (inverse_mass_i + c.inverse_mass[j]);
-            const result r = Model::evaluate(param_row[t_j], g, c.states[k]);
-            if constexpr (P.commit) {
-                c.states[k] = r.state;
-                c.active[k] = r.active ? 1 : 0;
-            }
-            if (!r.active)
-                continue;
-            f_i += r.force_i;
-            const bool own = j - c.own_begin < c.own_count; // (unsigned: j >= own_begin too)
-            (own ? c.force[j] : c.spill_force[j - c.spill_lo]) -= r.force_i;
-            tq_i += r.torque_i;
-            (own ? c.torque[j] : c.spill_torque[j - c.spill_lo]) += r.torque_j;
-            if constexpr (P.energy) {
-                energy.elastic += r.elastic_energy;
-                energy.damping_power += r.damping_power;
-                energy.friction_dissipated += r.friction_dissipated;
-            }
-            // The division only when the record may be beaten (rare after a few pairs).
-            const double r_min = std::min(r_i, r_j);
-            if (g.overlap > worst.ratio * r_min)
-                worst = {g.overlap / r_min, static_cast<Index>(i), j, -1};
-            if constexpr (requires { observer.on_contact(std::declval<ContactRecord<result>>()); })
-                observer.on_contact(ContactRecord<result>{particles_.id(static_cast<Index>(i)),
-                                                          particles_.id(j), -1, g, r});
+            for (std::uint32_t m = 0; m < n; ++m)
+                pair<P>(c, near[m], energy, worst, observer);
         }
-        c.force[i] += f_i;
-        c.torque[i] += tq_i;
+    }
+
+    // One pair within range: evaluate, commit the history, add the forces.
+    template <ForcePass P, class Observer>
+    [[gnu::always_inline]] inline void pair(const Kernel& c, const Near& near, StepEnergy& energy,
+                                            Worst& worst, Observer& observer) {
+        const std::uint32_t i = near.i, k = near.k, j = c.partners[k];
+        const double r_i = c.radius[i], r_j = c.radius[j];
+        const BodyState body_i{c.x[i], c.v[i], c.w[i], r_i, c.mass[i]};
+        const BodyState body_j{c.x[j], c.v[j], c.w[j], r_j, c.mass[j]};
+        ContactGeometry g = sphere_sphere(near.branch, body_i, body_j, c.dt);
+        // Wall particles (inverse mass 0) are infinitely massive: m* = m of the other.
+        g.effective_mass = 1.0 / (c.inverse_mass[i] + c.inverse_mass[j]);
+        const result r = Model::evaluate(c.param_table[c.type[i] * c.types + c.type[j]], g,
+                                         c.states[k]);
+        if constexpr (P.commit) {
+            c.states[k] = r.state;
+            c.active[k] = r.active ? 1 : 0;
+        }
+        if (!r.active)
+            return;
+        const bool own = j - c.own_begin < c.own_count; // (unsigned: j >= own_begin too)
+        c.force[i] += r.force_i;
+        (own ? c.force[j] : c.spill_force[j - c.spill_lo]) -= r.force_i;
+        c.torque[i] += r.torque_i;
+        (own ? c.torque[j] : c.spill_torque[j - c.spill_lo]) += r.torque_j;
+        if constexpr (P.energy) {
+            energy.elastic += r.elastic_energy;
+            energy.damping_power += r.damping_power;
+            energy.friction_dissipated += r.friction_dissipated;
+        }
+        // The division only when the record may be beaten (rare after a few pairs).
+        const double r_min = std::min(r_i, r_j);
+        if (g.overlap > worst.ratio * r_min)
+            worst = {g.overlap / r_min, static_cast<Index>(i), j, -1};
+        if constexpr (requires { observer.on_contact(std::declval<ContactRecord<result>>()); })
+            observer.on_contact(ContactRecord<result>{particles_.id(static_cast<Index>(i)),
+                                                      particles_.id(j), -1, g, r});
     }
 
     // Analytic walls. The particles are split into the force blocks' parts (parts(), as the

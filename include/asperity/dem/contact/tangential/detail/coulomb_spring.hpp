@@ -39,11 +39,20 @@ using StoredVector = std::array<double, 3>;
 /// dropped.
 [[nodiscard]] ASPERITY_HOT_INLINE Vec3 rotate_into_tangent_plane(const Vec3& s,
                                                                  const Vec3& n) noexcept {
-    const Vec3 projected = s - s.dot(n) * n;
+    const double along = s.dot(n);
+    const Vec3 projected = s - along * n;
+    const double stored_squared = s.squaredNorm();
+    // The scale is 1/sqrt(1 - e), e = (s.n)^2 / |s|^2, tiny unless the normal turned far in one
+    // step: then its series to e^4 is exact to round-off (the next term is below 1e-19 for
+    // e < 2^-12), and costs one division instead of a division and a square root. (A spring of
+    // zero length gives e = NaN and takes the exact branch.)
+    const double e = along * along / stored_squared;
+    if (e < 0x1p-12)
+        return projected * (1.0 + e * (0.5 + e * (0.375 + e * (0.3125 + e * 0.2734375))));
     const double length_squared = projected.squaredNorm();
     if (length_squared == 0.0)
         return Vec3::Zero();
-    return projected * std::sqrt(s.squaredNorm() / length_squared);
+    return projected * std::sqrt(stored_squared / length_squared);
 }
 
 /// Coulomb limit mu F_n [N] (1.15); a contact in net tension (F_n < 0, possible with adhesion or
