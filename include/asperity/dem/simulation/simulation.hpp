@@ -522,7 +522,11 @@ private:
     // about twenty times a listed pair out of it (callgrind: ~300 against ~15 instructions), and
     // a pair seen through a periodic face about as much again (its partner sits far away in the
     // spatial order: a cache miss). With these weights the two blocks of the 30 600 bed take
-    // about equal times (1.02:1; 0.88:1 without the face term, and 2 threads 5 % slower). Judged at
+    // about equal times (1.02:1; 0.88:1 without the face term, and 2 threads 5 % slower). Every
+    // row also costs 5 for its particle's share of the per-particle passes, which run on the
+    // same parts (kick, drift, reset, guard: ~25 cycles, against ~100-150 for a contact): in a
+    // gas, with few contacts, those passes dominate and would otherwise be split unevenly
+    // (2 threads, 30 600 gas: +8..13 %; beds unchanged). Judged at
     // the positions of the build (restore_layout calls this before it puts the current positions
     // back), so a restart gets the saved run's partition.
     void partition_blocks() {
@@ -559,7 +563,7 @@ private:
     // row_cost_[i] for every row, split over the current parts (a flowing system rebuilds
     // every few hundred steps; each row's cost is independent of the split).
     void measure_row_costs() {
-        constexpr double in_range_weight = 20.0, through_face_weight = 20.0;
+        constexpr double in_range_weight = 20.0, through_face_weight = 20.0, row_weight = 5.0;
         const HalfPairList& list = neighbours_.pairs();
         row_cost_.resize(list.rows());
         const auto x = particles_.positions();
@@ -569,7 +573,7 @@ private:
         detail::for_each_part(
             parts_, list.rows(), [&](std::size_t, std::size_t begin, std::size_t end) {
                 for (std::size_t i = begin; i < end; ++i) {
-                    double cost = 0.0;
+                    double cost = row_weight;
                     const bool near_face = boundary_.near_face(x[i], margin);
                     for (const std::uint32_t j : list.row(i)) {
                         const double cut = radius[i] + radius[j] + cutoff_.range(type[i], type[j]);
