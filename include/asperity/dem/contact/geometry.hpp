@@ -47,8 +47,10 @@ struct BodyState {
 
 /// Geometry between two spheres from their centres; `branch` is x_i - x_j already reduced by the
 /// minimum-image convention (so periodic images are the caller's business).
-[[nodiscard]] ASPERITY_HOT_INLINE ContactGeometry sphere_sphere(const Vec3& branch, const BodyState& i,
-                                                   const BodyState& j, double dt) noexcept {
+[[nodiscard]] ASPERITY_HOT_INLINE ContactGeometry sphere_sphere(const Vec3& branch,
+                                                                const BodyState& i,
+                                                                const BodyState& j,
+                                                                double dt) noexcept {
     ContactGeometry g;
     const double distance = branch.norm();
     g.normal = branch * (1.0 / distance); // one division instead of three

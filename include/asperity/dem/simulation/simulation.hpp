@@ -526,7 +526,7 @@ private:
     // row also costs 5 for its particle's share of the per-particle passes, which run on the
     // same parts (kick, drift, reset, guard: ~25 cycles, against ~100-150 for a contact): in a
     // gas, with few contacts, those passes dominate and would otherwise be split unevenly
-    // (2 threads, 30 600 gas: +8..13 %; beds unchanged). Judged at
+    // (2 threads, 30 600 gas: +3..10 %; beds unchanged). Judged at
     // the positions of the build (restore_layout calls this before it puts the current positions
     // back), so a restart gets the saved run's partition.
     void partition_blocks() {
@@ -828,8 +828,8 @@ private:
         ContactGeometry g = sphere_sphere(near.branch, body_i, body_j, c.dt);
         // Wall particles (inverse mass 0) are infinitely massive: m* = m of the other.
         g.effective_mass = 1.0 / (c.inverse_mass[i] + c.inverse_mass[j]);
-        const result r = Model::evaluate(c.param_table[c.type[i] * c.types + c.type[j]], g,
-                                         c.states[k]);
+        const result r =
+            Model::evaluate(c.param_table[c.type[i] * c.types + c.type[j]], g, c.states[k]);
         if constexpr (P.commit) {
             c.states[k] = r.state;
             c.active[k] = r.active ? 1 : 0;
