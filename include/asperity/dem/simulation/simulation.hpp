@@ -800,6 +800,8 @@ private:
                 Vec3 branch = c.x[i] - c.x[j];
                 if (minimum_image) // the same for the whole row: predicted
                     branch = c.boundary.minimum_image(branch);
+                // Row i's x, radius and type are re-read per pair (L1 hits): kept in locals
+                // across rows they cost registers, 2-5 % slower in five A/B pairs.
                 const double cut =
                     c.radius[i] + c.radius[j] + c.range_table[c.type[i] * c.types + c.type[j]];
                 const bool inside = branch.squaredNorm() < cut * cut;
