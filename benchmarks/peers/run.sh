@@ -8,6 +8,13 @@
 #     DATA_DIR  directory with settled_bed_3400.data and settled_bed_30600.data
 #   environment: THREADS="1 2"  SIZES="3400 30600 275400"  FLOW=1 (gas case)  LMP=lmp
 #                STEPS_3400=20000 STEPS_30600=2000 STEPS_275400=300 STEPS_GAS=2000
+#                CPU=<last core> (every 1-thread run of both codes is pinned to it)
+#                REPS=1 (each case this many times, the two codes alternating; medians shown)
+#
+# Pinned, because the cores of a VM need not be equal: on the 2-core VM of the README, core 0
+# ran both codes 26-38 % slower than core 1 (same binary, `taskset`), so an unpinned one-thread
+# run measured whichever core the scheduler chose. The calibration lines (the 3 400 bed on each
+# core, at the start and the end) show this machine's cores.
 #
 # 275 400 = the 30 600 bed replicated 3 x 3 (LAMMPS `replicate 3 3 1`, bed --replicate 3).
 # LAMMPS 2 "threads" = 2 MPI ranks (Debian's build has no OPENMP package); asperity 2 threads
@@ -21,6 +28,8 @@ mkdir -p "$out"
 here=$(cd "$(dirname "$0")" && pwd)
 lmp=${LMP:-lmp}
 threads=${THREADS:-"1 2"}
+cpu=${CPU:-$(($(nproc) - 1))}
+reps=${REPS:-1}
 sizes=${SIZES:-"3400 30600 275400"}
 declare -A steps=([3400]=${STEPS_3400:-20000} [30600]=${STEPS_30600:-2000}
                   [275400]=${STEPS_275400:-300})
@@ -30,6 +39,7 @@ echo "load before: $(uptime)"
 cache=$(dirname "$(dirname "$bed")")/CMakeCache.txt
 echo "asperity: $bed, $(grep -E '^CMAKE_BUILD_TYPE:' "$cache" 2>/dev/null | cut -d= -f2) build, ASPERITY_NATIVE (-march=native) = $(grep -E '^ASPERITY_NATIVE:' "$cache" 2>/dev/null | cut -d= -f2)"
 echo "lammps: $($lmp -h | sed -n 2p)"
+echo "one-thread runs pinned to core $cpu; $reps repetition(s) per case, medians"
 
 # peak resident set size [kB] of a command (its largest process)
 rss() { /usr/bin/time -f '%M' -o "$out/rss.txt" "$@" > "$out/stdout.txt" 2> "$out/stderr.txt"; cat "$out/rss.txt"; }
@@ -37,16 +47,47 @@ rss() { /usr/bin/time -f '%M' -o "$out/rss.txt" "$@" > "$out/stdout.txt" 2> "$ou
 run_lammps() { # deck data steps threads rep -> particle-steps/s
     local deck=$1 file=$2 s=$3 t=$4 rep=$5 n
     local cmd=("$lmp" -var data "$file" -var steps "$s" -var rep "$rep" -in "$here/$deck" -log none)
-    if [ "$t" -gt 1 ]; then cmd=(mpirun --allow-run-as-root --oversubscribe -np "$t" "${cmd[@]}"); fi
+    if [ "$t" -gt 1 ]; then cmd=(mpirun --allow-run-as-root --oversubscribe -np "$t" "${cmd[@]}")
+    else cmd=(taskset -c "$cpu" "${cmd[@]}"); fi
     (cd "$out" && "${cmd[@]}") > "$out/lammps.log" 2>&1
     local loop; loop=$(grep 'Loop time' "$out/lammps.log" | tail -1)
     n=$(echo "$loop" | awk '{print $(NF-1)}')
     echo "$loop" | awk -v s="$s" '{printf "%.4g", $(NF-1) * s / $4}'
 }
 
-run_bed() { # args... -> particle-steps/s (from the JSON line)
-    "$bed" "$@" --json 2> /dev/null | python3 -c 'import json,sys; print("%.4g" % json.loads(sys.stdin.readline())["particle_steps_per_second"])'
+run_bed() { # threads args... -> particle-steps/s (from the JSON line)
+    local t=$1 pin=(); shift
+    if [ "$t" = 1 ]; then pin=(taskset -c "$cpu"); fi
+    "${pin[@]}" "$bed" "$@" --threads "$t" --json 2> /dev/null | python3 -c 'import json,sys; print("%.4g" % json.loads(sys.stdin.readline())["particle_steps_per_second"])'
 }
+
+# "median(a) median(l) ratio min_ratio max_ratio" of the repetitions "a1 l1 a2 l2 ..."
+summary() {
+    python3 -c 'import sys, statistics as s
+v = [float(x) for x in sys.argv[1:]]; a, l = v[0::2], v[1::2]; r = [x / y for x, y in zip(a, l)]
+print("%.4g %.4g %.2f %.2f %.2f" % (s.median(a), s.median(l), s.median(a) / s.median(l), min(r), max(r)))' "$@"
+}
+
+# Each case REPS times, the two codes alternating: bed_args -- lammps_args
+compare() {
+    local t=$1 s=$2; shift 2
+    local bed_args=() v=()
+    while [ "$1" != -- ]; do bed_args+=("$1"); shift; done
+    shift
+    for _ in $(seq "$reps"); do
+        v+=("$(run_bed "$t" "${bed_args[@]}" --steps "$s")" "$(run_lammps "$@" "$s" "$t" "${rep:-1}")")
+    done
+    summary "${v[@]}"
+}
+
+calibrate() { # the 3 400 bed, 3 000 steps, on each core
+    local line="core speeds ($1), asperity 3 400 bed, particle-steps/s:"
+    for c in $(seq 0 $(($(nproc) - 1))); do
+        line+=" core $c $(cpu=$c run_bed 1 --data "$data/settled_bed_3400.data" --steps 3000)"
+    done
+    echo "$line"
+}
+calibrate start
 
 # Empty runs for the RSS baseline: one sphere in the 3400 bed's box.
 python3 - "$data/settled_bed_3400.data" "$out/empty.data" <<'PY'
@@ -59,22 +100,21 @@ PY
 rss_bed_empty=$(rss "$bed" --data "$out/empty.data" --steps 0 --json)
 rss_lmp_empty=$(cd "$out" && rss "$lmp" -var data "$out/empty.data" -var steps 0 -var rep 1 -in "$here/in.bed" -log none)
 
-printf "\n%-8s %-8s %7s %14s %14s %7s %12s %12s\n" case N threads asperity_ps/s lammps_ps/s ratio asp_B/part lmp_B/part
+printf "\n%-8s %-8s %7s %14s %14s %7s %11s %12s %12s\n" case N threads asperity_ps/s lammps_ps/s ratio ratio_range asp_B/part lmp_B/part
 for n in $sizes; do
     file=$data/settled_bed_$n.data rep=1
     if [ "$n" = 275400 ]; then file=$data/settled_bed_30600.data rep=3; fi
     s=${steps[$n]}
     for t in $threads; do
-        a=$(run_bed --data "$file" --replicate "$rep" --steps "$s" --threads "$t")
-        l=$(run_lammps in.bed "$file" "$s" "$t" "$rep")
+        read -r a l ratio lo hi < <(compare "$t" "$s" --data "$file" --replicate "$rep" -- in.bed "$file")
         ra="-" rl="-"
         if [ "$t" = 1 ]; then
             ra=$(rss "$bed" --data "$file" --replicate "$rep" --steps 0 --json)
             rl=$(cd "$out" && rss "$lmp" -var data "$file" -var steps 0 -var rep "$rep" -in "$here/in.bed" -log none)
             ra=$(( (ra - rss_bed_empty) * 1024 / n )) rl=$(( (rl - rss_lmp_empty) * 1024 / n ))
         fi
-        printf "%-8s %-8s %7s %14s %14s %7.2f %12s %12s\n" bed "$n" "$t" "$a" "$l" \
-            "$(python3 -c "print($a / $l)")" "$ra" "$rl"
+        printf "%-8s %-8s %7s %14s %14s %7s %11s %12s %12s\n" bed "$n" "$t" "$a" "$l" "$ratio" \
+            "$lo-$hi" "$ra" "$rl"
     done
 done
 
@@ -82,11 +122,11 @@ if [ "${FLOW:-1}" = 1 ]; then
     n=30600 s=${STEPS_GAS:-2000}
     "$bed" --gas --n "$n" --steps 0 --write-data "$out/gas.data" --json > /dev/null 2>&1
     for t in $threads; do
-        a=$(run_bed --gas --n "$n" --steps "$s" --threads "$t")
-        l=$(run_lammps in.gas "$out/gas.data" "$s" "$t" 1)
-        printf "%-8s %-8s %7s %14s %14s %7.2f\n" gas "$n" "$t" "$a" "$l" "$(python3 -c "print($a / $l)")"
+        read -r a l ratio lo hi < <(rep=1 compare "$t" "$s" --gas --n "$n" -- in.gas "$out/gas.data")
+        printf "%-8s %-8s %7s %14s %14s %7s %11s\n" gas "$n" "$t" "$a" "$l" "$ratio" "$lo-$hi"
     done
 fi
 echo
+calibrate end
 echo "load after: $(uptime)"
 echo "logs in $out"
