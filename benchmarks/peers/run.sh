@@ -45,13 +45,12 @@ echo "one-thread runs pinned to core $cpu; $reps repetition(s) per case, medians
 rss() { /usr/bin/time -f '%M' -o "$out/rss.txt" "$@" > "$out/stdout.txt" 2> "$out/stderr.txt"; cat "$out/rss.txt"; }
 
 run_lammps() { # deck data steps threads rep -> particle-steps/s
-    local deck=$1 file=$2 s=$3 t=$4 rep=$5 n
+    local deck=$1 file=$2 s=$3 t=$4 rep=$5
     local cmd=("$lmp" -var data "$file" -var steps "$s" -var rep "$rep" -in "$here/$deck" -log none)
     if [ "$t" -gt 1 ]; then cmd=(mpirun --allow-run-as-root --oversubscribe -np "$t" "${cmd[@]}")
     else cmd=(taskset -c "$cpu" "${cmd[@]}"); fi
     (cd "$out" && "${cmd[@]}") > "$out/lammps.log" 2>&1
     local loop; loop=$(grep 'Loop time' "$out/lammps.log" | tail -1)
-    n=$(echo "$loop" | awk '{print $(NF-1)}')
     echo "$loop" | awk -v s="$s" '{printf "%.4g", $(NF-1) * s / $4}'
 }
 
@@ -68,14 +67,15 @@ v = [float(x) for x in sys.argv[1:]]; a, l = v[0::2], v[1::2]; r = [x / y for x,
 print("%.4g %.4g %.2f %.2f %.2f" % (s.median(a), s.median(l), s.median(a) / s.median(l), min(r), max(r)))' "$@"
 }
 
-# Each case REPS times, the two codes alternating: bed_args -- lammps_args
+# Each case REPS times, the two codes alternating: threads steps replicas bed_args -- deck data
 compare() {
-    local t=$1 s=$2; shift 2
+    local t=$1 s=$2 k=$3; shift 3
     local bed_args=() v=()
     while [ "$1" != -- ]; do bed_args+=("$1"); shift; done
     shift
     for _ in $(seq "$reps"); do
-        v+=("$(run_bed "$t" "${bed_args[@]}" --steps "$s")" "$(run_lammps "$@" "$s" "$t" "${rep:-1}")")
+        v+=("$(run_bed "$t" "${bed_args[@]}" --replicate "$k" --steps "$s")"
+            "$(run_lammps "$1" "$2" "$s" "$t" "$k")")
     done
     summary "${v[@]}"
 }
@@ -106,7 +106,7 @@ for n in $sizes; do
     if [ "$n" = 275400 ]; then file=$data/settled_bed_30600.data rep=3; fi
     s=${steps[$n]}
     for t in $threads; do
-        read -r a l ratio lo hi < <(compare "$t" "$s" --data "$file" --replicate "$rep" -- in.bed "$file")
+        read -r a l ratio lo hi < <(compare "$t" "$s" "$rep" --data "$file" -- in.bed "$file")
         ra="-" rl="-"
         if [ "$t" = 1 ]; then
             ra=$(rss "$bed" --data "$file" --replicate "$rep" --steps 0 --json)
@@ -122,7 +122,7 @@ if [ "${FLOW:-1}" = 1 ]; then
     n=30600 s=${STEPS_GAS:-2000}
     "$bed" --gas --n "$n" --steps 0 --write-data "$out/gas.data" --json > /dev/null 2>&1
     for t in $threads; do
-        read -r a l ratio lo hi < <(rep=1 compare "$t" "$s" --gas --n "$n" -- in.gas "$out/gas.data")
+        read -r a l ratio lo hi < <(compare "$t" "$s" 1 --gas --n "$n" -- in.gas "$out/gas.data")
         printf "%-8s %-8s %7s %14s %14s %7s %11s\n" gas "$n" "$t" "$a" "$l" "$ratio" "$lo-$hi"
     done
 fi
