@@ -73,6 +73,80 @@ TEST_CASE("all neighbour structures give bit-identical forces to all-pairs") {
     CHECK(verlet.neighbours().build_count() > 1);         // and rebuilt as particles moved
 }
 
+namespace {
+// Hertz without its lane overload: a model of it is not lane-parallel, so the engine evaluates
+// its pairs one at a time.
+struct ScalarHertz : Hertz {
+    static NormalResult evaluate(const params& p, const ContactGeometry& g, state& s) noexcept {
+        return Hertz::evaluate(p, g, s);
+    }
+};
+using ScalarSteel = Contact<ScalarHertz, Viscoelastic, HistorySpring>;
+static_assert(SteelModel::lane_parallel && !ScalarSteel::lane_parallel);
+
+// The gas with its particles alternately of type 0 and 1 (the same parameters for all pairs).
+ParticleStore two_types(const ParticleStore& g) {
+    ParticleStore p;
+    for (ParticleStore::Index i = 0; i < g.owned_count(); ++i)
+        p.add({.radius = g.radius(i),
+               .density = 7900.0,
+               .type = static_cast<std::uint32_t>(i % 2),
+               .position = g.position(i),
+               .velocity = g.velocity(i)});
+    return p;
+}
+
+template <class Model>
+Simulation<Model, VerletList, VelocityVerlet<>, Box, PlaneWall> gas_of(ParticleStore p,
+                                                                       std::size_t types) {
+    TypePairTable<typename Model::params> table(types);
+    for (std::size_t a = 0; a < types; ++a)
+        for (std::size_t b = a; b < types; ++b) {
+            typename Model::params q;
+            const auto steel = test::steel_params();
+            q.normal = steel.normal;
+            q.damping = steel.damping;
+            q.tangential = steel.tangential;
+            table.set(a, b, q);
+        }
+    return {std::move(p), std::move(table),    config(5e-8),
+            box,          VerletList(0.05e-3), PlaneWall(Vec3::Zero(), Vec3::UnitZ(), 0)};
+}
+} // namespace
+
+TEST_CASE("lane groups of contacts step exactly as contacts one at a time") {
+    // A lane-parallel model (core/lanes.hpp) against the same laws evaluated one pair at a time:
+    // the same trajectory bit for bit without fused multiply-adds, to round-off with them.
+    // Two types exercise groups of mixed type pairs, which fall back to one pair at a time.
+    for (const std::size_t types : {1, 2}) {
+        const ParticleStore start = types == 1 ? gas() : two_types(gas());
+        auto lane_run = gas_of<SteelModel>(start, types);
+        auto scalar_run = gas_of<ScalarSteel>(start, types);
+        std::size_t contacts = 0;
+        for (int s = 0; s < 2000; ++s) {
+            lane_run.step();
+            scalar_run.step();
+            contacts += lane_run.pair_history().active_count();
+        }
+        CHECK(contacts > 1000);
+        double worst = 0.0;
+        for (ParticleStore::Index i = 0; i < start.owned_count(); ++i) {
+            worst = std::max(
+                worst,
+                (lane_run.particles().position(i) - scalar_run.particles().position(i)).norm());
+            worst = std::max(worst, (lane_run.particles().angular_velocity(i) -
+                                     scalar_run.particles().angular_velocity(i))
+                                            .norm() *
+                                        1e-9);
+        }
+#ifdef __FMA__
+        CHECK(worst < 1e-15);
+#else
+        CHECK(worst == 0.0);
+#endif
+    }
+}
+
 TEST_CASE("a fixed thread count is bit-for-bit reproducible; counts differ by round-off") {
     auto a = make_gas(VerletList(0.05e-3), 3);
     auto b = make_gas(VerletList(0.05e-3), 3);

@@ -59,36 +59,80 @@ struct Contact {
                         Adhesion::interaction_range(p.adhesion, r_eff));
     }
 
+    /// Whether every policy also evaluates a lane group (core/lanes.hpp); then the engine
+    /// evaluates lanes::width contacts of one type pair at a time.
+    static constexpr bool lane_parallel =
+        requires(const params& p, const ContactGeometryT<lanes::Real>& g,
+                 const NormalResultT<lanes::Real>& n, const lanes::Real& f,
+                 const lanes::StateRefs<state>& s) {
+        Normal::evaluate(p.normal, g, lanes::project(s, &state::normal));
+        Adhesion::evaluate(p.adhesion, g, n, lanes::project(s, &state::adhesion));
+        Damping::evaluate(p.damping, g, n);
+        Tangential::evaluate(p.tangential, g, n, f, f, lanes::project(s, &state::tangential));
+        Rolling::evaluate(p.rolling, g, n, f, lanes::project(s, &state::rolling));
+    };
+    using lane_result = ContactResult<lanes::InPlace, lanes::Real>;
+
+    /// One pair: the old history in, the new one in the result.
     [[nodiscard]] ASPERITY_HOT_INLINE static result
     evaluate(const params& p, const ContactGeometry& g, const state& old) noexcept {
-        state next = old;
-        const NormalResult normal = Normal::evaluate(p.normal, g, next.normal);
-        const AdhesionResult adhesion = Adhesion::evaluate(p.adhesion, g, normal, next.adhesion);
-        const double conservative = normal.force + adhesion.force;
         result r;
-        r.active = normal.in_contact || g.overlap > -interaction_range(p, g.effective_radius);
-        if (!r.active) {
-            r.force_i = r.torque_i = r.torque_j = r.tangential_force = Vec3::Zero();
-            r.state = state{};
-            return r;
+        state next = old;
+        compose(p, g, next, r);
+        r.state = r.active ? next : state{};
+        return r;
+    }
+
+    /// lanes::width pairs of this type pair; `next` points at each lane's history, which is
+    /// updated in place (the caller commits it, or passes copies).
+    [[nodiscard]] ASPERITY_HOT_INLINE static lane_result
+    evaluate(const params& p, const ContactGeometryT<lanes::Real>& g,
+             const lanes::StateRefs<state>& next) noexcept requires lane_parallel {
+        lane_result r;
+        compose(p, g, next, r);
+        return r;
+    }
+
+private:
+    // The composition, written once for one pair (R = double, next: state&) and for a lane
+    // group (R = lanes::Real, next: lanes::StateRefs); a branch on the outcome is a select.
+    template <class R, class S, class Out>
+    ASPERITY_HOT_INLINE static void compose(const params& p, const ContactGeometryT<R>& g, S&& next,
+                                            Out& r) noexcept {
+        using lanes::select;
+        using V = lanes::VecOf<R>;
+        const NormalResultT<R> normal =
+            Normal::evaluate(p.normal, g, lanes::project(next, &state::normal));
+        const AdhesionResultT<R> adhesion =
+            Adhesion::evaluate(p.adhesion, g, normal, lanes::project(next, &state::adhesion));
+        const R conservative = normal.force + adhesion.force;
+        const R range = lanes::map([&](double r_eff) { return interaction_range(p, r_eff); },
+                                   g.effective_radius);
+        r.active = normal.in_contact || g.overlap > -range;
+        if (!lanes::any(r.active))
+            return;
+        const auto touching = normal.in_contact;
+        DampingResultT<R> damping{};
+        if (lanes::any(touching))
+            damping = kept_where(touching, Damping::evaluate(p.damping, g, normal));
+        R total = conservative + damping.normal_force;
+        if (p.limit_damping)
+            total = select(damping.normal_force < 0.0,
+                           lanes::max(total, lanes::min(conservative, R(0.0))), total);
+        TangentialResultT<R> tangential{};
+        RollingResultT<R> rolling{};
+        if (lanes::any(touching)) {
+            tangential = kept_where(touching,
+                                    Tangential::evaluate(p.tangential, g, normal, total,
+                                                         damping.tangential_coefficient,
+                                                         lanes::project(next, &state::tangential)));
+            rolling =
+                kept_where(touching, Rolling::evaluate(p.rolling, g, normal, total,
+                                                       lanes::project(next, &state::rolling)));
         }
-        DampingResult damping{};
-        if (normal.in_contact)
-            damping = Damping::evaluate(p.damping, g, normal);
-        double total = conservative + damping.normal_force;
-        if (p.limit_damping && damping.normal_force < 0.0)
-            total = std::max(total, std::min(conservative, 0.0));
-        TangentialResult tangential{};
-        RollingResult rolling{};
-        if (normal.in_contact) {
-            tangential = Tangential::evaluate(p.tangential, g, normal, total,
-                                              damping.tangential_coefficient, next.tangential);
-            rolling = Rolling::evaluate(p.rolling, g, normal, total, next.rolling);
-        } else {
-            next.tangential = typename Tangential::state{};
-            next.rolling = typename Rolling::state{};
-        }
-        const Vec3 n_cross_ft = g.normal.cross(tangential.force);
+        lanes::reset_where(!touching, lanes::project(next, &state::tangential));
+        lanes::reset_where(!touching, lanes::project(next, &state::rolling));
+        const V n_cross_ft = g.normal.cross(tangential.force);
         r.force_i = total * g.normal + tangential.force;
         r.torque_i = -g.arm_i * n_cross_ft + rolling.torque;
         r.torque_j = -g.arm_j * n_cross_ft - rolling.torque;
@@ -99,8 +143,6 @@ struct Contact {
         r.elastic_energy =
             normal.elastic_energy + tangential.elastic_energy + rolling.elastic_energy;
         r.friction_dissipated = tangential.dissipated + rolling.dissipated;
-        r.state = next;
-        return r;
     }
 };
 

@@ -4,6 +4,7 @@
 // points from j to i; overlap alpha = R_i + R_j - |x_i - x_j| is positive in contact and the
 // surface gap is z = -alpha; alpha_dot > 0 on approach; a repulsive normal force is positive.
 #include "asperity/core/inline.hpp"
+#include "asperity/core/lanes.hpp"
 #include "asperity/core/vector.hpp"
 
 #include <cmath>
@@ -11,57 +12,66 @@
 
 namespace asperity::dem {
 
-struct ContactGeometry {
-    Vec3 normal = Vec3::UnitZ(); ///< unit vector from j to i
-    double overlap = 0.0;        ///< alpha [m], > 0 overlapping, < 0 separated (gap -alpha)
-    double overlap_rate = 0.0;   ///< d alpha/dt [m/s], > 0 on approach
-    Vec3 sliding_velocity = Vec3::Zero(); ///< [m/s] velocity of i's surface relative to j's at the
-                                          ///< contact point, projected into the tangent plane
-    Vec3 relative_angular_velocity = Vec3::Zero(); ///< omega_i - omega_j [rad/s]
-    double arm_i = 0.0;            ///< distance [m] from i's centre to the contact point
-    double arm_j = 0.0;            ///< distance [m] from j's centre to the contact point
-    double radius_i = 0.0;         ///< R_i [m]
-    double radius_j = 0.0;         ///< R_j [m]; infinity for a flat wall
-    double effective_radius = 0.0; ///< R* [m] (1.4); R_i against a flat wall
-    double effective_mass = 0.0;   ///< m* [kg]; m_i against a fixed wall
-    double dt = 0.0;               ///< time step [s]
+/// One contact (R = double) or a lane group of contacts (R = lanes::Real, core/lanes.hpp).
+template <class R>
+struct ContactGeometryT {
+    using V = lanes::VecOf<R>;
+    V normal = lanes::zero<V>(); ///< unit vector from j to i
+    R overlap = 0.0;             ///< alpha [m], > 0 overlapping, < 0 separated (gap -alpha)
+    R overlap_rate = 0.0;        ///< d alpha/dt [m/s], > 0 on approach
+    V sliding_velocity = lanes::zero<V>(); ///< [m/s] velocity of i's surface relative to j's at
+                                           ///< the contact point, projected into the tangent plane
+    V relative_angular_velocity = lanes::zero<V>(); ///< omega_i - omega_j [rad/s]
+    R arm_i = 0.0;            ///< distance [m] from i's centre to the contact point
+    R arm_j = 0.0;            ///< distance [m] from j's centre to the contact point
+    R radius_i = 0.0;         ///< R_i [m]
+    R radius_j = 0.0;         ///< R_j [m]; infinity for a flat wall
+    R effective_radius = 0.0; ///< R* [m] (1.4); R_i against a flat wall
+    R effective_mass = 0.0;   ///< m* [kg]; m_i against a fixed wall
+    double dt = 0.0;          ///< time step [s]
 };
+using ContactGeometry = ContactGeometryT<double>;
 
 /// R* = R_i R_j / (R_i + R_j) (1.4); a flat wall (infinite R_j) gives R_i.
-[[nodiscard]] inline double effective_radius(double r_i, double r_j) noexcept {
-    return std::isinf(r_j) ? r_i : r_i * r_j / (r_i + r_j);
+template <class R>
+[[nodiscard]] ASPERITY_HOT_INLINE R effective_radius(const R& r_i, const R& r_j) noexcept {
+    return lanes::select(lanes::isinf(r_j), r_i, r_i * r_j / (r_i + r_j));
 }
 /// m* = m_i m_j / (m_i + m_j); a fixed wall (infinite m_j) gives m_i.
-[[nodiscard]] inline double effective_mass(double m_i, double m_j) noexcept {
-    return std::isinf(m_j) ? m_i : m_i * m_j / (m_i + m_j);
+template <class R>
+[[nodiscard]] ASPERITY_HOT_INLINE R effective_mass(const R& m_i, const R& m_j) noexcept {
+    return lanes::select(lanes::isinf(m_j), m_i, m_i * m_j / (m_i + m_j));
 }
 
 /// Kinematic state of one body at the contact (a particle, or a wall point with its motion).
-struct BodyState {
-    Vec3 position;
-    Vec3 velocity;
-    Vec3 angular_velocity;
-    double radius; ///< [m]; std::numeric_limits<double>::infinity() for a flat wall
-    double mass;   ///< [kg]; infinity for a wall with prescribed motion
+template <class R>
+struct BodyStateT {
+    lanes::VecOf<R> position;
+    lanes::VecOf<R> velocity;
+    lanes::VecOf<R> angular_velocity;
+    R radius; ///< [m]; std::numeric_limits<double>::infinity() for a flat wall
+    R mass;   ///< [kg]; infinity for a wall with prescribed motion
 };
+using BodyState = BodyStateT<double>;
 
 /// Geometry between two spheres from their centres; `branch` is x_i - x_j already reduced by the
 /// minimum-image convention (so periodic images are the caller's business).
-[[nodiscard]] ASPERITY_HOT_INLINE ContactGeometry sphere_sphere(const Vec3& branch,
-                                                                const BodyState& i,
-                                                                const BodyState& j,
-                                                                double dt) noexcept {
-    ContactGeometry g;
-    const double distance = branch.norm();
-    g.normal = branch * (1.0 / distance); // one division instead of three
+template <class R>
+[[nodiscard]] ASPERITY_HOT_INLINE ContactGeometryT<R>
+sphere_sphere(const lanes::VecOf<R>& branch, const BodyStateT<R>& i, const BodyStateT<R>& j,
+              double dt) noexcept {
+    using V = lanes::VecOf<R>;
+    ContactGeometryT<R> g;
+    const R distance = lanes::sqrt(branch.squaredNorm());
+    g.normal = branch * R(1.0 / distance); // one division instead of three
     g.overlap = i.radius + j.radius - distance;
-    const Vec3 dv = i.velocity - j.velocity;
+    const V dv = i.velocity - j.velocity;
     g.overlap_rate = -dv.dot(g.normal);
     // Lever arms from each centre to the contact point, which sits in the overlap's mid-plane.
-    const double arm_i = i.radius - 0.5 * g.overlap;
-    const double arm_j = j.radius - 0.5 * g.overlap;
-    const Vec3 contact_velocity =
-        dv - (arm_i * i.angular_velocity + arm_j * j.angular_velocity).cross(g.normal);
+    const R arm_i = i.radius - 0.5 * g.overlap;
+    const R arm_j = j.radius - 0.5 * g.overlap;
+    const V contact_velocity =
+        dv - V(arm_i * i.angular_velocity + arm_j * j.angular_velocity).cross(g.normal);
     g.sliding_velocity = contact_velocity - contact_velocity.dot(g.normal) * g.normal;
     g.relative_angular_velocity = i.angular_velocity - j.angular_velocity;
     g.arm_i = arm_i;
@@ -72,6 +82,24 @@ struct BodyState {
     g.effective_mass = effective_mass(i.mass, j.mass);
     g.dt = dt;
     return g;
+}
+
+/// Lane l of a lane group's geometry (for observers of single contacts).
+[[nodiscard]] inline ContactGeometry at(const ContactGeometryT<lanes::Real>& g, std::size_t l) {
+    ContactGeometry s;
+    s.normal = lanes::at(g.normal, l);
+    s.overlap = g.overlap[l];
+    s.overlap_rate = g.overlap_rate[l];
+    s.sliding_velocity = lanes::at(g.sliding_velocity, l);
+    s.relative_angular_velocity = lanes::at(g.relative_angular_velocity, l);
+    s.arm_i = g.arm_i[l];
+    s.arm_j = g.arm_j[l];
+    s.radius_i = g.radius_i[l];
+    s.radius_j = g.radius_j[l];
+    s.effective_radius = g.effective_radius[l];
+    s.effective_mass = g.effective_mass[l];
+    s.dt = g.dt;
+    return s;
 }
 
 /// Geometry between sphere i and a flat wall: `wall_point` is the wall point nearest to i's

@@ -14,6 +14,7 @@
 //   6. integrator.advance_velocities; time += dt; NaN guard
 // Contact histories are evaluated with the old state and committed once per step.
 #include "asperity/core/error.hpp"
+#include "asperity/core/lanes.hpp"
 #include "asperity/core/type_pair_table.hpp"
 #include "asperity/dem/boundary/concepts.hpp"
 #include "asperity/dem/contact/geometry.hpp"
@@ -755,8 +756,9 @@ private:
     // computed. 8 beat 4 and 16; the 8-byte arrays (radius, 1/m) hold 8 particles per line and
     // gain nothing (docs/engine-core.md, Performance).
     static constexpr std::uint32_t prefetch_distance = 8;
-    // Listed pairs sifted at a time by sift_block.
-    static constexpr std::uint32_t sift_chunk = 64;
+    // Listed pairs sifted at a time by sift_block: ~60 in range, i.e. ~8 lane groups per chunk
+    // with one short group (128 beat 64 in two A/B pairs with lanes, +3 and +8 % at 30 600).
+    static constexpr std::uint32_t sift_chunk = 128;
     [[gnu::always_inline]] static void prefetch_partner(const Kernel& c, std::uint32_t j) noexcept {
         __builtin_prefetch(c.x + j);
         __builtin_prefetch(c.v + j);
@@ -814,9 +816,132 @@ private:
                     }
                 }
             }
-            for (std::uint32_t m = 0; m < n; ++m)
-                pair<P>(c, near[m], energy, worst, observer);
+            if constexpr (Model::lane_parallel) {
+                for (std::uint32_t m = 0; m < n; m += lanes::width)
+                    lane_group<P>(c, near.data() + m, std::min<std::uint32_t>(lanes::width, n - m),
+                                  energy, worst, observer);
+            } else {
+                for (std::uint32_t m = 0; m < n; ++m)
+                    pair<P>(c, near[m], energy, worst, observer);
+            }
         }
+    }
+
+    // Up to lanes::width pairs found by sift_block, evaluated side by side (core/lanes.hpp)
+    // when they share a type pair, else one by one; the results are applied in list order, so
+    // they are those of pair() bit for bit. A short group repeats its last pair in the spare
+    // lanes and ignores them.
+    template <ForcePass P, class Observer>
+    [[gnu::always_inline]] inline void lane_group(const Kernel& c, const Near* near,
+                                                  std::uint32_t count, StepEnergy& energy,
+                                                  Worst& worst, Observer& observer) {
+        using lanes::Real;
+        constexpr std::size_t W = lanes::width;
+        std::array<std::uint32_t, W> i, j, k;
+        for (std::size_t l = 0; l < W; ++l) {
+            const Near& e = near[std::min<std::size_t>(l, count - 1)];
+            i[l] = e.i;
+            k[l] = e.k;
+            j[l] = c.partners[e.k];
+        }
+        const std::size_t type_pair = c.type[i[0]] * c.types + c.type[j[0]];
+        if (c.types > 1) {
+            bool same = true;
+            for (std::size_t l = 1; l < count; ++l)
+                same &= c.type[i[l]] * c.types + c.type[j[l]] == type_pair;
+            if (!same) {
+                for (std::uint32_t m = 0; m < count; ++m)
+                    pair<P>(c, near[m], energy, worst, observer);
+                return;
+            }
+        }
+        const auto lane = [](auto f) { return Real([&](auto l) { return f(std::size_t(l)); }); };
+        const auto vec = [&](const Vec3* a, const auto& index) {
+            return lanes::Vec{lane([&](std::size_t l) { return a[index[l]].x(); }),
+                              lane([&](std::size_t l) { return a[index[l]].y(); }),
+                              lane([&](std::size_t l) { return a[index[l]].z(); })};
+        };
+        const auto body = [&](const auto& index) {
+            return BodyStateT<Real>{lanes::Vec{}, vec(c.v, index), vec(c.w, index),
+                                    lane([&](std::size_t l) { return c.radius[index[l]]; }),
+                                    Real(0.0)};
+        };
+        const lanes::Vec branch{lane([&](std::size_t l) {
+                                    return near[std::min<std::size_t>(l, count - 1)].branch.x();
+                                }),
+                                lane([&](std::size_t l) {
+                                    return near[std::min<std::size_t>(l, count - 1)].branch.y();
+                                }),
+                                lane([&](std::size_t l) {
+                                    return near[std::min<std::size_t>(l, count - 1)].branch.z();
+                                })};
+        ContactGeometryT<Real> g = sphere_sphere(branch, body(i), body(j), c.dt);
+        // Wall particles (inverse mass 0) are infinitely massive: m* = m of the other.
+        g.effective_mass = 1.0 / (lane([&](std::size_t l) { return c.inverse_mass[i[l]]; }) +
+                                  lane([&](std::size_t l) { return c.inverse_mass[j[l]]; }));
+        // A committing pass updates the histories in place (a spare lane rewrites its pair's
+        // slot with the same values); otherwise the law works on copies.
+        std::array<state, P.commit ? 1 : W> copies;
+        lanes::StateRefs<state> refs;
+        for (std::size_t l = 0; l < W; ++l) {
+            if constexpr (P.commit) {
+                refs[l] = c.states + k[l];
+            } else {
+                copies[l] = c.states[k[l]];
+                refs[l] = &copies[l];
+            }
+        }
+        const auto r = Model::evaluate(c.param_table[type_pair], g, refs);
+        for (std::uint32_t l = 0; l < count; ++l) {
+            const bool active = r.active[l];
+            if constexpr (P.commit) {
+                if (!active)
+                    c.states[k[l]] = state{};
+                c.active[k[l]] = active ? 1 : 0;
+            }
+            if (!active)
+                continue;
+            apply<P>(c, i[l], j[l],
+                     {lanes::at(r.force_i, l), lanes::at(r.torque_i, l), lanes::at(r.torque_j, l),
+                      g.overlap[l], r.elastic_energy[l], r.damping_power[l],
+                      r.friction_dissipated[l]},
+                     energy, worst);
+            if constexpr (observes_contacts<Observer>)
+                observer.on_contact(ContactRecord<result>{particles_.id(static_cast<Index>(i[l])),
+                                                          particles_.id(j[l]), -1, at(g, l),
+                                                          at(r, l, *refs[l])});
+        }
+    }
+
+    template <class Observer>
+    static constexpr bool observes_contacts = requires(Observer& o) {
+        o.on_contact(std::declval<ContactRecord<result>>());
+    };
+
+    // What one active pair adds to its particles and the step's sums.
+    struct PairEffect {
+        Vec3 force_i, torque_i, torque_j;
+        double overlap, elastic_energy, damping_power, friction_dissipated;
+    };
+    // Adds it: forces and torques (j's to the store or the spill), energies, worst overlap.
+    template <ForcePass P>
+    [[gnu::always_inline]] inline void apply(const Kernel& c, std::uint32_t i, std::uint32_t j,
+                                             const PairEffect& e, StepEnergy& energy,
+                                             Worst& worst) {
+        const bool own = j - c.own_begin < c.own_count; // (unsigned: j >= own_begin too)
+        c.force[i] += e.force_i;
+        (own ? c.force[j] : c.spill_force[j - c.spill_lo]) -= e.force_i;
+        c.torque[i] += e.torque_i;
+        (own ? c.torque[j] : c.spill_torque[j - c.spill_lo]) += e.torque_j;
+        if constexpr (P.energy) {
+            energy.elastic += e.elastic_energy;
+            energy.damping_power += e.damping_power;
+            energy.friction_dissipated += e.friction_dissipated;
+        }
+        // The division only when the record may be beaten (rare after a few pairs).
+        const double r_min = std::min(c.radius[i], c.radius[j]);
+        if (e.overlap > worst.ratio * r_min)
+            worst = {e.overlap / r_min, static_cast<Index>(i), j, -1};
     }
 
     // One pair within range: evaluate, commit the history, add the forces.
@@ -838,21 +963,11 @@ private:
         }
         if (!r.active)
             return;
-        const bool own = j - c.own_begin < c.own_count; // (unsigned: j >= own_begin too)
-        c.force[i] += r.force_i;
-        (own ? c.force[j] : c.spill_force[j - c.spill_lo]) -= r.force_i;
-        c.torque[i] += r.torque_i;
-        (own ? c.torque[j] : c.spill_torque[j - c.spill_lo]) += r.torque_j;
-        if constexpr (P.energy) {
-            energy.elastic += r.elastic_energy;
-            energy.damping_power += r.damping_power;
-            energy.friction_dissipated += r.friction_dissipated;
-        }
-        // The division only when the record may be beaten (rare after a few pairs).
-        const double r_min = std::min(r_i, r_j);
-        if (g.overlap > worst.ratio * r_min)
-            worst = {g.overlap / r_min, static_cast<Index>(i), j, -1};
-        if constexpr (requires { observer.on_contact(std::declval<ContactRecord<result>>()); })
+        apply<P>(c, i, j,
+                 {r.force_i, r.torque_i, r.torque_j, g.overlap, r.elastic_energy, r.damping_power,
+                  r.friction_dissipated},
+                 energy, worst);
+        if constexpr (observes_contacts<Observer>)
             observer.on_contact(ContactRecord<result>{particles_.id(static_cast<Index>(i)),
                                                       particles_.id(j), -1, g, r});
     }

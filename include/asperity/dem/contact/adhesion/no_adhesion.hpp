@@ -9,8 +9,9 @@ struct NoAdhesion {
     struct params {};
     struct state {};
     static constexpr bool acts_in_contact = false;
-    ASPERITY_HOT_INLINE static constexpr AdhesionResult
-    evaluate(const params&, const ContactGeometry&, const NormalResult&, state&) noexcept {
+    template <class R, class S>
+    ASPERITY_HOT_INLINE static AdhesionResultT<R>
+    evaluate(const params&, const ContactGeometryT<R>&, const NormalResultT<R>&, S&&) noexcept {
         return {};
     }
     static constexpr double interaction_range(const params&, double) noexcept { return 0.0; }

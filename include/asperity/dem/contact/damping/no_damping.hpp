@@ -7,8 +7,9 @@ namespace asperity::dem {
 
 struct NoDamping {
     struct params {};
-    ASPERITY_HOT_INLINE static constexpr DampingResult
-    evaluate(const params&, const ContactGeometry&, const NormalResult&) noexcept {
+    template <class R>
+    ASPERITY_HOT_INLINE static DampingResultT<R> evaluate(const params&, const ContactGeometryT<R>&,
+                                                          const NormalResultT<R>&) noexcept {
         return {};
     }
 };

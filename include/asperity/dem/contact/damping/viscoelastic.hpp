@@ -26,9 +26,10 @@ struct Viscoelastic {
         return {k_d};
     }
 
-    [[nodiscard]] ASPERITY_HOT_INLINE static DampingResult
-    evaluate(const params& p, const ContactGeometry& g, const NormalResult& n) noexcept {
-        return {p.k_d * n.sqrt_overlap * g.overlap_rate, 0.0};
+    template <class R>
+    [[nodiscard]] ASPERITY_HOT_INLINE static DampingResultT<R>
+    evaluate(const params& p, const ContactGeometryT<R>& g, const NormalResultT<R>& n) noexcept {
+        return {p.k_d * n.sqrt_overlap * g.overlap_rate, R(0.0)};
     }
 };
 

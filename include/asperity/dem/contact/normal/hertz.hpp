@@ -34,25 +34,27 @@ struct Hertz {
         return p.scales_with_radius ? p.coefficient * std::sqrt(r_eff) : p.coefficient;
     }
 
-    [[nodiscard]] ASPERITY_HOT_INLINE static NormalResult
-    evaluate(const params& p, const ContactGeometry& g, state&) noexcept {
-        NormalResult r;
-        if (g.overlap <= 0.0)
+    /// One contact (R = double) or a lane group (R = lanes::Real); lanes not in contact get
+    /// the zero result, as a scalar contact does.
+    template <class R, class S>
+    [[nodiscard]] ASPERITY_HOT_INLINE static NormalResultT<R>
+    evaluate(const params& p, const ContactGeometryT<R>& g, S&&) noexcept {
+        NormalResultT<R> r;
+        const auto touching = g.overlap > 0.0;
+        if (!lanes::any(touching))
             return r;
+        const R alpha = lanes::select(touching, g.overlap, R(0.0));
         // a^2 = R* alpha (1.8). With K_n = 4/3 E* sqrt(R*), F = 4/3 E* a alpha: one square root
         // gives both the contact radius and the force. With a fixed K_n, a is only computed
         // when a later law reads it (compiled with -fno-math-errno, an unused root is dropped).
-        r.contact_radius = std::sqrt(g.effective_radius * g.overlap);
-        r.sqrt_overlap = std::sqrt(g.overlap);
-        double k_sqrt_alpha;
-        if (p.scales_with_radius)
-            k_sqrt_alpha = p.coefficient * r.contact_radius;
-        else
-            k_sqrt_alpha = p.coefficient * r.sqrt_overlap;
-        r.force = k_sqrt_alpha * g.overlap;
+        r.contact_radius = lanes::sqrt(g.effective_radius * alpha);
+        r.sqrt_overlap = lanes::sqrt(alpha);
+        const R k_sqrt_alpha =
+            p.coefficient * (p.scales_with_radius ? r.contact_radius : r.sqrt_overlap);
+        r.force = k_sqrt_alpha * alpha;
         r.stiffness = 1.5 * k_sqrt_alpha;
-        r.elastic_energy = 0.4 * r.force * g.overlap;
-        r.in_contact = true;
+        r.elastic_energy = 0.4 * r.force * alpha;
+        r.in_contact = touching;
         return r;
     }
     [[nodiscard]] static constexpr double interaction_range(const params&, double) noexcept {

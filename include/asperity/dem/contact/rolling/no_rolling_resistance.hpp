@@ -8,8 +8,10 @@ namespace asperity::dem {
 struct NoRollingResistance {
     struct params {};
     struct state {};
-    ASPERITY_HOT_INLINE static RollingResult
-    evaluate(const params&, const ContactGeometry&, const NormalResult&, double, state&) noexcept {
+    template <class R, class S>
+    ASPERITY_HOT_INLINE static RollingResultT<R>
+    evaluate(const params&, const ContactGeometryT<R>&, const NormalResultT<R>&,
+             const std::type_identity_t<R>&, S&&) noexcept {
         return {};
     }
 };

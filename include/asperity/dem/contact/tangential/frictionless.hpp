@@ -8,9 +8,10 @@ namespace asperity::dem {
 struct Frictionless {
     struct params {};
     struct state {};
-    ASPERITY_HOT_INLINE static TangentialResult evaluate(const params&, const ContactGeometry&,
-                                                         const NormalResult&, double, double,
-                                                         state&) noexcept {
+    template <class R, class S>
+    ASPERITY_HOT_INLINE static TangentialResultT<R>
+    evaluate(const params&, const ContactGeometryT<R>&, const NormalResultT<R>&,
+             const std::type_identity_t<R>&, const std::type_identity_t<R>&, S&&) noexcept {
         return {};
     }
 };

@@ -26,51 +26,50 @@ using StoredVector = std::array<double, 3>;
     return {v.x(), v.y(), v.z()};
 }
 
-[[nodiscard]] ASPERITY_HOT_INLINE double squared_magnitude(double x) noexcept {
-    return x * x;
-}
-[[nodiscard]] ASPERITY_HOT_INLINE double squared_magnitude(const Vec3& x) noexcept {
-    return x.squaredNorm();
-}
-
 /// The stored tangential vector `s` rotated into the plane normal to `n`, magnitude preserved:
 /// when the contact normal turns, the spring turns with it instead of losing its normal part.
 /// A spring exactly along n (a 90 degree turn in one step) has no tangential direction and is
-/// dropped.
-[[nodiscard]] ASPERITY_HOT_INLINE Vec3 rotate_into_tangent_plane(const Vec3& s,
-                                                                 const Vec3& n) noexcept {
-    const double along = s.dot(n);
-    const Vec3 projected = s - along * n;
-    const double stored_squared = s.squaredNorm();
+/// dropped. V: Vec3, or lanes::Vec for a lane group.
+template <class V>
+[[nodiscard]] ASPERITY_HOT_INLINE V rotate_into_tangent_plane(const V& s, const V& n) noexcept {
+    using R = lanes::RealOf<V>;
+    const R along = s.dot(n);
+    const V projected = s - along * n;
+    const R stored_squared = s.squaredNorm();
     // The scale is 1/sqrt(1 - e), e = (s.n)^2 / |s|^2, tiny unless the normal turned far in one
     // step: then its series to e^4 is exact to round-off (the next term is below 1e-19 for
     // e < 2^-12), and costs one division instead of a division and a square root. (A spring of
     // zero length gives e = NaN and takes the exact branch.)
-    const double e = along * along / stored_squared;
-    if (e < 0x1p-12)
-        return projected * (1.0 + e * (0.5 + e * (0.375 + e * (0.3125 + e * 0.2734375))));
-    const double length_squared = projected.squaredNorm();
-    if (length_squared == 0.0)
-        return Vec3::Zero();
-    return projected * std::sqrt(stored_squared / length_squared);
+    const R e = along * along / stored_squared;
+    const auto exact = !(e < 0x1p-12);
+    V r = projected * R(1.0 + e * (0.5 + e * (0.375 + e * (0.3125 + e * 0.2734375))));
+    if (lanes::any(exact)) {
+        const R length_squared = projected.squaredNorm();
+        const V turned = lanes::select(length_squared == 0.0, lanes::zero<V>(),
+                                       V(projected * lanes::sqrt(stored_squared / length_squared)));
+        r = lanes::select(exact, turned, r);
+    }
+    return r;
 }
 
 /// Coulomb limit mu F_n [N] (1.15); a contact in net tension (F_n < 0, possible with adhesion or
 /// damping) carries no Coulomb friction.
-[[nodiscard]] ASPERITY_HOT_INLINE double coulomb_limit(double friction_coefficient,
-                                                       double normal_force) noexcept {
-    return friction_coefficient * std::max(normal_force, 0.0);
+template <class R>
+[[nodiscard]] ASPERITY_HOT_INLINE R coulomb_limit(const R& friction_coefficient,
+                                                  const R& normal_force) noexcept {
+    return friction_coefficient * lanes::max(normal_force, R(0.0));
 }
 
 /// One step of the spring. V is Vec3 (tangential displacement, rolling angle) or double
-/// (twisting angle about n).
+/// (twisting angle about n), or their lane types.
 template <class V>
 struct SpringStep {
-    V force;                     ///< -k x - eta v, limited to `limit` (force or torque on i)
-    V displacement;              ///< stored displacement after truncation (the new history)
-    double elastic_energy = 0.0; ///< 1/2 k |x|^2 after truncation [J]
-    double dissipated = 0.0;     ///< [J] this step: truncated spring energy or dashpot work
-    bool at_limit = false;       ///< the force reached the limit (sliding / full mobilisation)
+    using R = lanes::RealOf<V>;
+    V force;                          ///< -k x - eta v, limited to `limit` (force or torque on i)
+    V displacement;                   ///< stored displacement after truncation (the new history)
+    R elastic_energy = 0.0;           ///< 1/2 k |x|^2 after truncation [J]
+    R dissipated = 0.0;               ///< [J] this step: truncated spring energy or dashpot work
+    lanes::MaskOf<R> at_limit{false}; ///< the force reached the limit (sliding / mobilisation)
 };
 
 /// Advances the spring to `displacement` (already rotated into the current plane and advanced by
@@ -87,53 +86,74 @@ struct SpringStep {
 /// A zero stiffness (Mindlin at a = 0) stores no force and is never truncated.
 template <class V>
 [[nodiscard]] ASPERITY_HOT_INLINE SpringStep<V>
-coulomb_spring_step(const V& displacement, const V& velocity, double stiffness, double damping,
-                    double limit, double dt) noexcept {
-    SpringStep<V> r{-stiffness * displacement, displacement};
-    const double stretched = squared_magnitude(displacement);
+coulomb_spring_step(const V& displacement, const V& velocity, const lanes::RealOf<V>& stiffness,
+                    const lanes::RealOf<V>& damping, const lanes::RealOf<V>& limit,
+                    double dt) noexcept {
+    using R = lanes::RealOf<V>;
+    using lanes::select;
+    const R stretched = lanes::squared_magnitude(displacement);
     // Compared squared: a sticking contact (the common case) needs no square root.
-    if (stiffness * stiffness * stretched > limit * limit) {
-        const double spring = stiffness * std::sqrt(stretched);
-        r.displacement = displacement * (limit / spring);
-        r.force = -stiffness * r.displacement;
-        r.at_limit = true;
-        r.elastic_energy = 0.5 * limit * limit / stiffness;
-        r.dissipated = 0.5 * stiffness * stretched - r.elastic_energy;
-        return r;
+    const auto sliding = stiffness * stiffness * stretched > limit * limit;
+    SpringStep<V> r{V(-stiffness * displacement), displacement, 0.5 * stiffness * stretched, 0.0,
+                    sliding};
+    if (lanes::any(sliding)) {
+        const V truncated = displacement * R(limit / (stiffness * lanes::sqrt(stretched)));
+        const R truncated_energy = 0.5 * limit * limit / stiffness;
+        r.displacement = select(sliding, truncated, displacement);
+        r.force = select(sliding, V(-stiffness * truncated), r.force);
+        r.elastic_energy = select(sliding, truncated_energy, r.elastic_energy);
+        r.dissipated = select(sliding, R(0.5 * stiffness * stretched - truncated_energy), R(0.0));
     }
-    r.elastic_energy = 0.5 * stiffness * stretched;
-    if (damping > 0.0) {
-        r.force = r.force - damping * velocity;
-        const double total_squared = squared_magnitude(r.force);
-        if (total_squared > limit * limit) {
-            r.force = r.force * (limit / std::sqrt(total_squared));
-            r.at_limit = true;
-        }
-        const V viscous = r.force + stiffness * displacement;
-        if constexpr (std::is_same_v<V, double>)
-            r.dissipated = -viscous * velocity * dt;
-        else
-            r.dissipated = -viscous.dot(velocity) * dt;
+    const auto damped = !sliding && damping > 0.0;
+    if (lanes::any(damped)) {
+        V force = r.force - damping * velocity;
+        const R total_squared = lanes::squared_magnitude(force);
+        const auto capped = total_squared > limit * limit;
+        force = select(capped, V(force * R(limit / lanes::sqrt(total_squared))), force);
+        const V viscous = force + stiffness * displacement;
+        r.force = select(damped, force, r.force);
+        r.at_limit = r.at_limit || (damped && capped);
+        r.dissipated = select(damped, R(-lanes::dot(viscous, velocity) * dt), r.dissipated);
     }
     return r;
 }
 
 /// The previous step's tangential displacement carried into this step's tangent plane and
 /// advanced by the sliding velocity, s + v_s dt (1.13); v_s includes rotation.
+template <class R>
+[[nodiscard]] ASPERITY_HOT_INLINE lanes::VecOf<R>
+advanced_displacement(const lanes::VecOf<R>& s, const ContactGeometryT<R>& g) noexcept {
+    using V = lanes::VecOf<R>;
+    return V(rotate_into_tangent_plane(s, g.normal) + g.sliding_velocity * R(g.dt));
+}
 [[nodiscard]] ASPERITY_HOT_INLINE Vec3 advanced_displacement(const StoredVector& s,
                                                              const ContactGeometry& g) noexcept {
-    return rotate_into_tangent_plane(load(s), g.normal) + g.sliding_velocity * g.dt;
+    return advanced_displacement(load(s), g);
 }
 
-/// coulomb_spring_step for a tangential law: `advanced` from advanced_displacement; the new
-/// history is written to `displacement`.
+/// A tangential law's spring step: its result, and the new history.
+template <class R>
+struct TangentialSpring {
+    TangentialResultT<R> result;
+    lanes::VecOf<R> displacement;
+};
+
+/// coulomb_spring_step for a tangential law: `advanced` from advanced_displacement().
+template <class R>
+[[nodiscard]] ASPERITY_HOT_INLINE TangentialSpring<R>
+tangential_spring(const ContactGeometryT<R>& g, const lanes::VecOf<R>& advanced, const R& stiffness,
+                  const R& damping, const R& limit) noexcept {
+    const auto step =
+        coulomb_spring_step(advanced, g.sliding_velocity, stiffness, damping, limit, g.dt);
+    return {{step.force, step.elastic_energy, step.dissipated, step.at_limit}, step.displacement};
+}
+/// The same with the new history written to `displacement`.
 [[nodiscard]] ASPERITY_HOT_INLINE TangentialResult
 limited_tangential_spring(const ContactGeometry& g, const Vec3& advanced, double stiffness,
                           double damping, double limit, StoredVector& displacement) noexcept {
-    const auto step =
-        coulomb_spring_step(advanced, g.sliding_velocity, stiffness, damping, limit, g.dt);
+    const auto step = tangential_spring(g, advanced, stiffness, damping, limit);
     displacement = store(step.displacement);
-    return {step.force, step.elastic_energy, step.dissipated, step.at_limit};
+    return step.result;
 }
 
 } // namespace asperity::dem::detail
