@@ -142,6 +142,57 @@ void BM_hertz_viscoelastic_history(benchmark::State& bench) {
 }
 BENCHMARK(BM_hertz_viscoelastic_history);
 
+// The same model lanes::width contacts at a time (core/lanes.hpp), the contacts transposed into
+// lane groups once, outside the timing: the law's own throughput in lanes, against the scalar
+// loop above (the engine adds the gather and the scatter).
+void BM_lanes_hertz_viscoelastic_history(benchmark::State& bench) {
+    using Model = Contact<Hertz, Viscoelastic, HistorySpring>;
+    using lanes::Real;
+    constexpr std::size_t W = lanes::width;
+    Model::params p;
+    p.normal = Hertz::from_stiffness(k_n);
+    p.damping = Viscoelastic::from_coefficient(380.0);
+    p.tangential = HistorySpring::from_stiffness(k_t, mu);
+    const auto contacts = make_contacts();
+    std::vector<ContactGeometryT<Real>> groups(contact_count / W);
+    for (std::size_t b = 0; b < groups.size(); ++b) {
+        const auto lane = [&](auto field) {
+            return Real([&](auto l) { return field(contacts[b * W + l]); });
+        };
+        const auto vec = [&](auto field) {
+            return lanes::Vec{lane([&](const ContactGeometry& g) { return field(g).x(); }),
+                              lane([&](const ContactGeometry& g) { return field(g).y(); }),
+                              lane([&](const ContactGeometry& g) { return field(g).z(); })};
+        };
+        auto& g = groups[b];
+        g.normal = vec([](const ContactGeometry& c) { return c.normal; });
+        g.overlap = lane([](const ContactGeometry& c) { return c.overlap; });
+        g.overlap_rate = lane([](const ContactGeometry& c) { return c.overlap_rate; });
+        g.sliding_velocity = vec([](const ContactGeometry& c) { return c.sliding_velocity; });
+        g.arm_i = lane([](const ContactGeometry& c) { return c.arm_i; });
+        g.arm_j = lane([](const ContactGeometry& c) { return c.arm_j; });
+        g.radius_i = lane([](const ContactGeometry& c) { return c.radius_i; });
+        g.radius_j = lane([](const ContactGeometry& c) { return c.radius_j; });
+        g.effective_radius = lane([](const ContactGeometry& c) { return c.effective_radius; });
+        g.effective_mass = lane([](const ContactGeometry& c) { return c.effective_mass; });
+        g.dt = contacts[b * W].dt;
+    }
+    std::vector<Model::state> states(contact_count);
+    double sink = 0.0;
+    for (auto _ : bench) {
+        for (std::size_t b = 0; b < groups.size(); ++b) {
+            lanes::StateRefs<Model::state> refs;
+            for (std::size_t l = 0; l < W; ++l)
+                refs[l] = &states[b * W + l];
+            const auto r = Model::evaluate(p, groups[b], refs);
+            sink += r.force_i.x[0] + r.torque_i.y[W - 1] + r.torque_j.z[W / 2];
+        }
+        benchmark::DoNotOptimize(sink);
+    }
+    bench.SetItemsProcessed(static_cast<std::int64_t>(bench.iterations() * contact_count));
+}
+BENCHMARK(BM_lanes_hertz_viscoelastic_history);
+
 void BM_hertz_restitution_mindlin_epsd(benchmark::State& bench) {
     using Model = Contact<Hertz, RestitutionDamping, Mindlin, NoAdhesion,
                           RollingAndTwisting<EpsdRolling, TwistingSpring>>;

@@ -52,7 +52,7 @@ TEST_CASE("a lane's dot product and squared norm round like Eigen's") {
 TEST_CASE("select, any and the state helpers act lane by lane") {
     std::array<double, lanes::width> x{};
     for (std::size_t l = 0; l < lanes::width; ++l)
-        x[l] = double(l) - 1.5;
+        x[l] = double(l) - 0.5 * double(lanes::width - 1); // both signs, no zero
     const Real v = lanes_of(x);
     const lanes::Mask positive = v > 0.0;
     const Real r = lanes::select(positive, lanes::sqrt(v), Real(-1.0));

@@ -56,7 +56,7 @@ TEST_CASE("a lane group of steel contacts gives each contact the scalar result")
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     constexpr std::size_t W = lanes::width;
     std::size_t active = 0, sliding = 0, new_contacts = 0, turned = 0, separated = 0;
-    for (int t = 0; t < 3000; ++t) {
+    for (std::size_t t = 0; t < 24000 / W; ++t) { // 24 000 contacts at any width
         std::array<BodyState, W> a, b;
         std::array<Steel::state, W> old;
         for (std::size_t l = 0; l < W; ++l) {
@@ -135,7 +135,8 @@ TEST_CASE("the Coulomb spring with a dashpot: lanes as scalars") {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     constexpr std::size_t W = lanes::width;
     std::size_t capped = 0;
-    for (int t = 0; t < 2000; ++t) {
+    const std::size_t groups = 16000 / W;
+    for (std::size_t t = 0; t < groups; ++t) {
         std::array<Vec3, W> x, v;
         std::array<double, W> limit;
         for (std::size_t l = 0; l < W; ++l) {
@@ -157,6 +158,6 @@ TEST_CASE("the Coulomb spring with a dashpot: lanes as scalars") {
             capped += s.at_limit;
         }
     }
-    CHECK(capped > 500);
-    CHECK(capped < 2000 * W - 500);
+    CHECK(capped > 1000);
+    CHECK(capped < groups * W - 1000);
 }

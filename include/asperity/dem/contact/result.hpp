@@ -4,6 +4,7 @@
 // the earlier results as arguments; nothing travels through shared mutable state.
 // Each is a template over the real type R (core/lanes.hpp): double for one contact, lanes::Real
 // for several side by side; the plain names are the scalar ones.
+#include "asperity/core/inline.hpp"
 #include "asperity/core/lanes.hpp"
 #include "asperity/core/vector.hpp"
 
@@ -62,19 +63,21 @@ using RollingResult = RollingResultT<double>;
 /// A law's result kept where m holds and zero elsewhere: what a lane whose surfaces do not touch
 /// gets, as a scalar evaluation would not have called the law for it.
 template <class R>
-[[nodiscard]] DampingResultT<R> kept_where(const lanes::MaskOf<R>& m, const DampingResultT<R>& r) {
+[[nodiscard]] ASPERITY_HOT_INLINE DampingResultT<R> kept_where(const lanes::MaskOf<R>& m,
+                                                               const DampingResultT<R>& r) {
     using lanes::select;
     return {select(m, r.normal_force, R(0.0)), select(m, r.tangential_coefficient, R(0.0))};
 }
 template <class R>
-[[nodiscard]] TangentialResultT<R> kept_where(const lanes::MaskOf<R>& m,
-                                              const TangentialResultT<R>& r) {
+[[nodiscard]] ASPERITY_HOT_INLINE TangentialResultT<R> kept_where(const lanes::MaskOf<R>& m,
+                                                                  const TangentialResultT<R>& r) {
     using lanes::select;
     return {select(m, r.force, lanes::zero<lanes::VecOf<R>>()), select(m, r.elastic_energy, R(0.0)),
             select(m, r.dissipated, R(0.0)), m && r.sliding};
 }
 template <class R>
-[[nodiscard]] RollingResultT<R> kept_where(const lanes::MaskOf<R>& m, const RollingResultT<R>& r) {
+[[nodiscard]] ASPERITY_HOT_INLINE RollingResultT<R> kept_where(const lanes::MaskOf<R>& m,
+                                                               const RollingResultT<R>& r) {
     using lanes::select;
     return {select(m, r.torque, lanes::zero<lanes::VecOf<R>>()),
             select(m, r.elastic_energy, R(0.0)), select(m, r.dissipated, R(0.0))};
