@@ -14,6 +14,7 @@
 //   6. integrator.advance_velocities; time += dt; NaN guard
 // Contact histories are evaluated with the old state and committed once per step.
 #include "asperity/core/error.hpp"
+#include "asperity/core/inline.hpp"
 #include "asperity/core/lanes.hpp"
 #include "asperity/core/type_pair_table.hpp"
 #include "asperity/dem/boundary/concepts.hpp"
@@ -711,7 +712,7 @@ private:
     // straight into the store; with more, each particle's entry in the store is written by its
     // own block only (no data race, and it stays on that block's core), the rest is spilled.
     template <ForcePass P, class Observer>
-    [[gnu::flatten]] void run_block(std::size_t b, Observer& observer) {
+    ASPERITY_FLATTEN void run_block(std::size_t b, Observer& observer) {
         Block& block = blocks_[b];
         const bool single = blocks_.size() == 1;
         for (const std::uint32_t j : block.foreign) {
@@ -780,7 +781,7 @@ private:
     // discard the overlapping work of the contacts after it. Pass 2 evaluates the pairs found,
     // across row ends, with no unpredictable branch between one contact and the next.
     template <ForcePass P, class Observer>
-    [[gnu::always_inline]] inline void sift_block(const Kernel& c, std::size_t row_begin,
+    ASPERITY_HOT_INLINE void sift_block(const Kernel& c, std::size_t row_begin,
                                                   std::size_t row_end, StepEnergy& energy,
                                                   Worst& worst, Observer& observer) {
         const double margin = image_margin();
@@ -832,7 +833,7 @@ private:
     // they are those of pair() bit for bit. A short group repeats its last pair in the spare
     // lanes and ignores them.
     template <ForcePass P, class Observer>
-    [[gnu::always_inline]] inline void lane_group(const Kernel& c, const Near* near,
+    ASPERITY_HOT_INLINE void lane_group(const Kernel& c, const Near* near,
                                                   std::uint32_t count, StepEnergy& energy,
                                                   Worst& worst, Observer& observer) {
         using lanes::Real;
@@ -925,7 +926,7 @@ private:
     };
     // Adds it: forces and torques (j's to the store or the spill), energies, worst overlap.
     template <ForcePass P>
-    [[gnu::always_inline]] inline void apply(const Kernel& c, std::uint32_t i, std::uint32_t j,
+    ASPERITY_HOT_INLINE void apply(const Kernel& c, std::uint32_t i, std::uint32_t j,
                                              const PairEffect& e, StepEnergy& energy,
                                              Worst& worst) {
         const bool own = j - c.own_begin < c.own_count; // (unsigned: j >= own_begin too)
@@ -946,7 +947,7 @@ private:
 
     // One pair within range: evaluate, commit the history, add the forces.
     template <ForcePass P, class Observer>
-    [[gnu::always_inline]] inline void pair(const Kernel& c, const Near& near, StepEnergy& energy,
+    ASPERITY_HOT_INLINE void pair(const Kernel& c, const Near& near, StepEnergy& energy,
                                             Worst& worst, Observer& observer) {
         const std::uint32_t i = near.i, k = near.k, j = c.partners[k];
         const double r_i = c.radius[i], r_j = c.radius[j];
