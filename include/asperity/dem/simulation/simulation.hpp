@@ -781,9 +781,8 @@ private:
     // discard the overlapping work of the contacts after it. Pass 2 evaluates the pairs found,
     // across row ends, with no unpredictable branch between one contact and the next.
     template <ForcePass P, class Observer>
-    ASPERITY_HOT_INLINE void sift_block(const Kernel& c, std::size_t row_begin,
-                                                  std::size_t row_end, StepEnergy& energy,
-                                                  Worst& worst, Observer& observer) {
+    ASPERITY_HOT_INLINE void sift_block(const Kernel& c, std::size_t row_begin, std::size_t row_end,
+                                        StepEnergy& energy, Worst& worst, Observer& observer) {
         const double margin = image_margin();
         const std::uint32_t pairs_end = c.offsets[row_end];
         std::uint32_t i = static_cast<std::uint32_t>(row_begin);
@@ -833,9 +832,8 @@ private:
     // they are those of pair() bit for bit. A short group repeats its last pair in the spare
     // lanes and ignores them.
     template <ForcePass P, class Observer>
-    ASPERITY_HOT_INLINE void lane_group(const Kernel& c, const Near* near,
-                                                  std::uint32_t count, StepEnergy& energy,
-                                                  Worst& worst, Observer& observer) {
+    ASPERITY_HOT_INLINE void lane_group(const Kernel& c, const Near* near, std::uint32_t count,
+                                        StepEnergy& energy, Worst& worst, Observer& observer) {
         using lanes::Real;
         constexpr std::size_t W = lanes::width;
         std::array<std::uint32_t, W> i, j, k;
@@ -927,8 +925,7 @@ private:
     // Adds it: forces and torques (j's to the store or the spill), energies, worst overlap.
     template <ForcePass P>
     ASPERITY_HOT_INLINE void apply(const Kernel& c, std::uint32_t i, std::uint32_t j,
-                                             const PairEffect& e, StepEnergy& energy,
-                                             Worst& worst) {
+                                   const PairEffect& e, StepEnergy& energy, Worst& worst) {
         const bool own = j - c.own_begin < c.own_count; // (unsigned: j >= own_begin too)
         c.force[i] += e.force_i;
         (own ? c.force[j] : c.spill_force[j - c.spill_lo]) -= e.force_i;
@@ -948,7 +945,7 @@ private:
     // One pair within range: evaluate, commit the history, add the forces.
     template <ForcePass P, class Observer>
     ASPERITY_HOT_INLINE void pair(const Kernel& c, const Near& near, StepEnergy& energy,
-                                            Worst& worst, Observer& observer) {
+                                  Worst& worst, Observer& observer) {
         const std::uint32_t i = near.i, k = near.k, j = c.partners[k];
         const double r_i = c.radius[i], r_j = c.radius[j];
         const BodyState body_i{c.x[i], c.v[i], c.w[i], r_i, c.mass[i]};
