@@ -39,9 +39,6 @@ struct Vec {
     [[nodiscard]] ASPERITY_HOT_INLINE Vec cross(const Vec& o) const {
         return {y * o.z - z * o.y, z * o.x - x * o.z, x * o.y - y * o.x};
     }
-    ASPERITY_HOT_INLINE Vec& operator+=(const Vec& o) {
-        return *this = {x + o.x, y + o.y, z + o.z};
-    }
 };
 [[nodiscard]] ASPERITY_HOT_INLINE Vec operator+(const Vec& a, const Vec& b) {
     return {a.x + b.x, a.y + b.y, a.z + b.z};
@@ -88,9 +85,6 @@ using RealOf = std::conditional_t<std::is_same_v<V, Real> || std::is_same_v<V, V
 [[nodiscard]] ASPERITY_HOT_INLINE Vec3 select(bool m, const Vec3& a, const Vec3& b) noexcept {
     return m ? a : b;
 }
-[[nodiscard]] ASPERITY_HOT_INLINE bool select(bool m, bool a, bool b) noexcept {
-    return m ? a : b;
-}
 [[nodiscard]] ASPERITY_HOT_INLINE bool any(bool m) noexcept {
     return m;
 }
@@ -130,9 +124,6 @@ using RealOf = std::conditional_t<std::is_same_v<V, Real> || std::is_same_v<V, V
 }
 [[nodiscard]] ASPERITY_HOT_INLINE Vec select(const Mask& m, const Vec& a, const Vec& b) {
     return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
-}
-[[nodiscard]] ASPERITY_HOT_INLINE Mask select(const Mask& m, const Mask& a, const Mask& b) {
-    return (m && a) || (!m && b);
 }
 [[nodiscard]] ASPERITY_HOT_INLINE bool any(const Mask& m) {
     return stdx::any_of(m);
