@@ -6,8 +6,8 @@
 // checkpoint restarts a run on the same kind of machine. The writer goes through a temporary
 // and a rename; the reader refuses a missing, truncated, corrupted, foreign or newer file with
 // a FileError naming the problem, before anything is restored.
+#include "asperity/core/atomic_file.hpp"
 #include "asperity/core/error.hpp"
-#include "asperity/dem/io/detail/atomic_file.hpp"
 
 #include <cstdint>
 #include <cstring>
@@ -64,7 +64,7 @@ public:
         append_to(bytes, static_cast<std::uint64_t>(payload_.size()));
         bytes.insert(bytes.end(), payload_.begin(), payload_.end());
         append_to(bytes, fnv1a64(bytes));
-        detail::AtomicFile file(path, true);
+        AtomicFile file(path, true);
         file.stream().write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
         file.commit();
     }

@@ -2,8 +2,9 @@
 // A CSV time series of observables: a header of column names, then one row per call to
 // append(). Rows stream into `<path>.tmp`; close() (or the destructor) renames it to `path`, so
 // a reader never sees a half-written file under the final name.
+#include "asperity/core/atomic_file.hpp"
 #include "asperity/core/error.hpp"
-#include "asperity/dem/io/detail/atomic_file.hpp"
+#include "asperity/dem/io/detail/number_text.hpp"
 
 #include <filesystem>
 #include <initializer_list>
@@ -17,7 +18,7 @@ namespace asperity::dem::io {
 class CsvSeries {
 public:
     CsvSeries(const std::filesystem::path& path, std::vector<std::string> columns)
-        : file_(std::make_unique<detail::AtomicFile>(path)), columns_(std::move(columns)) {
+        : file_(std::make_unique<AtomicFile>(path)), columns_(std::move(columns)) {
         if (columns_.empty())
             throw InvalidParameter("column count", 0.0, "[1, inf)");
         std::string header;
@@ -67,7 +68,7 @@ public:
     }
 
 private:
-    std::unique_ptr<detail::AtomicFile> file_;
+    std::unique_ptr<AtomicFile> file_;
     std::vector<std::string> columns_;
     std::string row_;
 };

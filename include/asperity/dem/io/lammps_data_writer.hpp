@@ -2,7 +2,8 @@
 // Writes a LAMMPS data file of atom_style sphere (columns in lammps_data.hpp) with every number
 // in its shortest exact decimal form, so read_lammps_data(write_lammps_data(d)) == d bit for
 // bit. Written to a temporary and renamed.
-#include "asperity/dem/io/detail/atomic_file.hpp"
+#include "asperity/core/atomic_file.hpp"
+#include "asperity/dem/io/detail/number_text.hpp"
 #include "asperity/dem/io/lammps_data.hpp"
 
 #include <filesystem>
@@ -55,7 +56,7 @@ inline void write_lammps_data(const std::filesystem::path& path, const LammpsDat
             text += '\n';
         }
     }
-    detail::AtomicFile file(path);
+    AtomicFile file(path);
     file.stream() << text;
     file.commit();
 }

@@ -3,7 +3,8 @@
 // with point data `radius` [m], `type`, `id`, `velocity` [m/s], `angular_velocity` [rad/s] and
 // `force` [N]. In ParaView use the Glyph filter (sphere, scale by `radius`, factor 2).
 // Written to a temporary and renamed.
-#include "asperity/dem/io/detail/atomic_file.hpp"
+#include "asperity/core/atomic_file.hpp"
+#include "asperity/dem/io/detail/number_text.hpp"
 #include "asperity/dem/particles/particle_store.hpp"
 
 #include <filesystem>
@@ -72,7 +73,7 @@ inline void write_vtk(const std::filesystem::path& path, const ParticleStore& st
     detail::append_vectors(text, "velocity", store.velocities(), n);
     detail::append_vectors(text, "angular_velocity", store.angular_velocities(), n);
     detail::append_vectors(text, "force", store.forces(), n);
-    detail::AtomicFile file(path);
+    AtomicFile file(path);
     file.stream() << text;
     file.commit();
 }

@@ -3,7 +3,8 @@
 // by rewriting the file through a temporary, so keep per-frame files for long runs). Columns:
 // species (type as T<k>), pos [m], radius [m], id, velo [m/s], omega [rad/s], force [N]; the
 // comment line carries Lattice, Origin, pbc and Time [s].
-#include "asperity/dem/io/detail/atomic_file.hpp"
+#include "asperity/core/atomic_file.hpp"
+#include "asperity/dem/io/detail/number_text.hpp"
 #include "asperity/dem/particles/particle_store.hpp"
 
 #include <array>
@@ -65,7 +66,7 @@ inline void write_xyz(const std::filesystem::path& path, const ParticleStore& st
         vec(store.force(p));
         text += '\n';
     }
-    detail::AtomicFile file(path);
+    AtomicFile file(path);
     file.stream() << text;
     file.commit();
 }

@@ -4,9 +4,9 @@
 // FileError. Coordinates in Å as stored (molecules unwrapped). XYZ names each site by its force
 // field type ("CH3", "CH2"); PDB writes one residue per molecule (residue name = first three
 // letters of the species name, upper case), element C for every united atom, and a CRYST1 box.
+#include "asperity/core/atomic_file.hpp"
 #include "asperity/core/error.hpp"
 #include "asperity/core/vector.hpp"
-#include "asperity/dem/io/detail/atomic_file.hpp"
 #include "asperity/mc/geometry/graphite_slit.hpp"
 
 #include <cctype>
@@ -20,10 +20,10 @@
 namespace asperity::mc {
 
 namespace detail {
-// The library's one temp-then-rename writer (it lives under dem/io but has nothing DEM-specific).
+// Through the library's one temp-then-rename writer (core/atomic_file.hpp).
 template <class Write>
 void write_atomically(const std::filesystem::path& path, Write&& write) {
-    dem::io::detail::AtomicFile file(path);
+    AtomicFile file(path);
     write(file.stream());
     file.commit();
 }

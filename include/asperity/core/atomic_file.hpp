@@ -1,19 +1,20 @@
 #pragma once
-// Every asperity writer goes through AtomicFile: the content is written to `<path>.tmp` and
-// renamed over `path` only when complete, so a crash never leaves a half-written file where a
-// complete one was (a rename within one directory is atomic on POSIX file systems).
+// Every asperity writer (DEM snapshots, checkpoints, data files, series; MC snapshots) goes
+// through AtomicFile: the content is written to `<path>.tmp` and renamed over `path` only when
+// complete, so a crash never leaves a half-written file where a complete one was (a rename within
+// one directory is atomic on POSIX file systems).
 #include "asperity/core/error.hpp"
 
-#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <system_error>
 
-namespace asperity::dem::io::detail {
+namespace asperity {
 
 class AtomicFile {
 public:
+    /// Opens `<path>.tmp` for writing (FileError naming it if that fails).
     explicit AtomicFile(std::filesystem::path path, bool binary = false)
         : path_(std::move(path)), temporary_(path_.string() + ".tmp"),
           out_(temporary_, binary ? std::ios::binary | std::ios::trunc : std::ios::trunc) {
@@ -55,16 +56,4 @@ private:
     bool committed_ = false;
 };
 
-/// Shortest decimal text that reads back to exactly `value` (std::to_chars round-trip).
-inline void append_number(std::string& text, double value) {
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    text.append(buffer, result.ptr);
-}
-inline void append_number(std::string& text, long long value) {
-    char buffer[24];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    text.append(buffer, result.ptr);
-}
-
-} // namespace asperity::dem::io::detail
+} // namespace asperity

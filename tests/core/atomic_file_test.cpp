@@ -1,0 +1,64 @@
+// AtomicFile: the target changes only on commit, and then completely.
+#include "asperity/core/atomic_file.hpp"
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+
+using namespace asperity;
+
+namespace {
+std::string read(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A fresh directory per test case, removed afterwards.
+struct Scratch {
+    std::filesystem::path dir;
+    explicit Scratch(const std::string& name)
+        : dir(std::filesystem::temp_directory_path() / ("asperity_atomic_file_" + name)) {
+        std::filesystem::remove_all(dir);
+        std::filesystem::create_directories(dir);
+    }
+    ~Scratch() { std::filesystem::remove_all(dir); }
+};
+} // namespace
+
+TEST_CASE("a committed file replaces the old one and leaves no temporary") {
+    const Scratch s("commit");
+    const auto path = s.dir / "state.txt";
+    std::ofstream(path) << "old";
+    {
+        AtomicFile file(path);
+        file.stream() << "new content";
+        CHECK(read(path) == "old"); // nothing visible before the commit
+        file.commit();
+    }
+    CHECK(read(path) == "new content");
+    CHECK_FALSE(std::filesystem::exists(path.string() + ".tmp"));
+}
+
+TEST_CASE("a file abandoned before its commit leaves the old one untouched") {
+    const Scratch s("abandon");
+    const auto path = s.dir / "state.txt";
+    std::ofstream(path) << "complete";
+    try {
+        AtomicFile file(path);
+        file.stream() << "half of it";
+        throw std::runtime_error("the writer failed half-way");
+    } catch (const std::runtime_error&) {
+    }
+    CHECK(read(path) == "complete");
+    CHECK_FALSE(std::filesystem::exists(path.string() + ".tmp"));
+}
+
+TEST_CASE("a file that cannot be opened is refused, naming its path") {
+    const Scratch s("refused");
+    const auto path = s.dir / "no_such_directory" / "state.txt";
+    CHECK_THROWS_WITH_AS(AtomicFile{path}, doctest::Contains("no_such_directory"), FileError);
+}
