@@ -1,20 +1,22 @@
 // AtomicFile: the target changes only on commit, and then completely.
 #include "asperity/core/atomic_file.hpp"
 
+#include "../support/file_bytes.hpp"
+
 #include <doctest/doctest.h>
 
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 using namespace asperity;
 
 namespace {
 std::string read(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const std::vector<char> bytes = testing::read_bytes(path);
+    return {bytes.begin(), bytes.end()};
 }
 
 // A fresh directory per test case, removed afterwards.

@@ -2,11 +2,11 @@
 // FileError that names it (truncation, a flipped bit anywhere, wrong magic, newer version).
 #include "asperity/dem/io/checkpoint_file.hpp"
 
+#include "../../support/file_bytes.hpp"
+
 #include <doctest/doctest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
 using namespace asperity;
 using namespace asperity::dem::io;
@@ -21,13 +21,8 @@ std::filesystem::path sample(const std::string& name) {
     w.write(path);
     return path;
 }
-std::vector<char> bytes_of(const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-void put_bytes(const std::filesystem::path& p, const std::vector<char>& b) {
-    std::ofstream(p, std::ios::binary).write(b.data(), static_cast<std::streamsize>(b.size()));
-}
+using testing::read_bytes;
+using testing::write_bytes;
 std::string refusal(const std::filesystem::path& p) {
     try {
         CheckpointReader r(p);
@@ -58,24 +53,24 @@ TEST_CASE("sections read back exactly") {
 
 TEST_CASE("truncated, corrupted, foreign and newer checkpoints are refused") {
     const auto path = sample("asperity_ck_bad.bin");
-    const std::vector<char> good = bytes_of(path);
+    const std::vector<char> good = read_bytes(path);
     for (std::size_t cut : {std::size_t{1}, std::size_t{9}, good.size() - 10}) {
-        put_bytes(path, std::vector<char>(good.begin(), good.end() - static_cast<long>(cut)));
+        write_bytes(path, std::vector<char>(good.begin(), good.end() - static_cast<long>(cut)));
         CHECK(refusal(path).find("truncated") != std::string::npos);
     }
     for (std::size_t at = 24; at < good.size(); at += 7) { // payload and checksum bytes
         std::vector<char> bad = good;
         bad[at] ^= 0x10;
-        put_bytes(path, bad);
+        write_bytes(path, bad);
         CHECK(refusal(path).find("checksum mismatch") != std::string::npos);
     }
     std::vector<char> bad = good;
     bad[0] = 'X';
-    put_bytes(path, bad);
+    write_bytes(path, bad);
     CHECK(refusal(path).find("bad magic") != std::string::npos);
     bad = good;
     bad[8] = 9; // version 9
-    put_bytes(path, bad);
+    write_bytes(path, bad);
     CHECK(refusal(path).find("format version 9") != std::string::npos);
     CHECK(refusal(path.string() + ".missing").find("cannot open") != std::string::npos);
 }

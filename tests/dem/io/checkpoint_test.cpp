@@ -18,12 +18,12 @@
 #include "asperity/dem/wall/wall_group_rotation.hpp"
 #include "asperity/dem/wall/wall_group_translation.hpp"
 
+#include "../../support/file_bytes.hpp"
+
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <numbers>
 
 using namespace asperity;
@@ -201,15 +201,8 @@ TEST_CASE("truncated, corrupted or mismatched checkpoints are refused before res
     Bed sim = make(initial());
     sim.run(100);
     io::save_checkpoint(path, sim);
-    std::vector<char> bytes;
-    {
-        std::ifstream in(path, std::ios::binary);
-        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    }
-    const auto write = [&](const std::vector<char>& b) {
-        std::ofstream(path, std::ios::binary)
-            .write(b.data(), static_cast<std::streamsize>(b.size()));
-    };
+    const std::vector<char> bytes = testing::read_bytes(path);
+    const auto write = [&](const std::vector<char>& b) { testing::write_bytes(path, b); };
     write(std::vector<char>(bytes.begin(), bytes.begin() + static_cast<long>(bytes.size() / 2)));
     CHECK_THROWS_AS((void)io::load_checkpoint_particles(path), FileError);
     auto flipped = bytes;
