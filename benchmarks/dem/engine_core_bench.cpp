@@ -67,7 +67,7 @@ void NeighbourBuild(benchmark::State& state) {
     const auto n = static_cast<std::size_t>(state.range(0));
     const bench::Bed& b = bed(n);
     ParticleStore p = store(b);
-    p.reorder(morton_order(p, b.diameter));
+    p.reorder(layer_order(p, b.diameter, 2));
     const Box box(b.box_lo, b.box_hi);
     const PairCutoff cutoff = PairCutoff::contact_only(1, 0.5 * b.diameter);
     VerletList list(0.12e-3);

@@ -31,7 +31,7 @@ ParticleStore sorted(const std::vector<Vec3>& positions) {
     p.reserve(positions.size());
     for (const Vec3& x : positions)
         p.add({.radius = 0.5 * diameter, .density = 7900.0, .position = x});
-    p.reorder(morton_order(p, diameter));
+    p.reorder(layer_order(p, diameter, 2));
     return p;
 }
 

@@ -1,6 +1,6 @@
 // Checkpoint/restart: a run restarted from a checkpoint continues bit for bit like the
 // uninterrupted run (positions, velocities, spins, histories, clock, generator), with tangential
-// history springs, a floor wall and periodic images in play, with Morton re-sorting, with
+// history springs, a floor wall and periodic images in play, with layer re-sorting, with
 // several force-loop blocks (threads) and with moving and free wall groups of particles; a
 // restart with another thread count is a correct but not bit-identical continuation; bad files
 // are refused.
@@ -162,7 +162,7 @@ const auto make_bed = [](const SimulationConfig& c, bool, ParticleStore store = 
 };
 } // namespace
 
-TEST_CASE("with Morton re-sorting the restart keeps the particle order and the sort steps") {
+TEST_CASE("with re-sorting the restart keeps the particle order and the sort steps") {
     const auto [reference, restarted] =
         interrupted<Bed>(make_bed, config(1, 2), config(1, 2), 25000, 5000, "asperity_sorted.ckpt");
     CHECK(reference.rebuild_count() == restarted.rebuild_count());

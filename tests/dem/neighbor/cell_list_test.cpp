@@ -83,7 +83,7 @@ ParticleStore mixed_packing(const Vec3& lo, const Vec3& hi, std::size_t n, std::
                .type = i % 2,
                .position = base.position(i),
                .motion = i % 7 == 0 ? Motion::fixed : Motion::free});
-    p.reorder(morton_order(p, 1.0));
+    p.reorder(layer_order(p, 1.0, 2));
     return p;
 }
 

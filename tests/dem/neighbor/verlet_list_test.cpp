@@ -37,7 +37,7 @@ TEST_CASE("VerletList rebuilds once a particle has moved more than half the skin
     // Wrapping across the periodic face is no displacement.
     p.position(3).x() += 10.0;
     CHECK_FALSE(list.needs_rebuild(p, box));
-    p.reorder(morton_order(p, 1.0));
+    p.reorder(layer_order(p, 1.0, 2));
     CHECK(list.needs_rebuild(p, box)); // the layout changed
     VerletList no_skin;
     CHECK_THROWS_AS(no_skin.build(p, box, PairCutoff::contact_only(1, 0.5)), InvalidParameter);
@@ -81,7 +81,7 @@ TEST_CASE("VerletList: the displacement check gives the same answer for any spli
 TEST_CASE("VerletList: repeated and threaded builds give the identical list") {
     const Periodic<Axis::x, Axis::y> box(Vec3(0, 0, 0), Vec3(15, 15, 15));
     ParticleStore p = test::random_spheres(500, 0.15, 1.5, box.lo(), box.hi(), box, 0.1, 0.0, 6);
-    p.reorder(morton_order(p, 1.0));
+    p.reorder(layer_order(p, 1.0, 2));
     VerletList first(0.1), again(0.1);
     first.build(p, box, PairCutoff::contact_only(1, 1.5));
     for (const std::size_t threads : {1, 2, 1}) {

@@ -1,93 +1,67 @@
 #pragma once
 // Spatial re-sorting: particles close in space become close in memory, so the neighbour loop
-// reads partners from cache. The order is the Morton (Z-order) curve through cells of a given
-// size; ParticleStore::reorder applies it (every field follows) and the contact history is
-// re-attached by particle id afterwards (ContactHistory).
+// reads partners from cache. The order is by cells of a given size, layer by layer across one
+// axis: a partner is then never further away in memory than one layer of cells, which for a bed
+// of 20 d x 20 d is ~460 particles (in L2), where a Morton curve keeps most partners closer but
+// sends those across its coarse block faces far away (measured against it in
+// docs/engine-core.md). A cut of the index range is a cut across the layer axis, so the
+// Simulation's force blocks get flat interfaces without further work. ParticleStore::reorder
+// applies the order (every field follows) and the contact history is re-attached by particle id
+// afterwards (ContactHistory).
 #include "asperity/core/error.hpp"
 #include "asperity/dem/particles/particle_store.hpp"
 
 #include <algorithm>
-#include <cmath>
+#include <array>
 #include <cstdint>
-#include <utility>
+#include <string>
 #include <vector>
 
 namespace asperity::dem {
 
-namespace detail {
-// Spreads the low 21 bits of v so that two zero bits separate each (3-D Morton interleave).
-[[nodiscard]] constexpr std::uint64_t spread_bits(std::uint64_t v) noexcept {
-    v &= 0x1fffff;
-    v = (v | v << 32) & 0x1f00000000ffffULL;
-    v = (v | v << 16) & 0x1f0000ff0000ffULL;
-    v = (v | v << 8) & 0x100f00f00f00f00fULL;
-    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-    v = (v | v << 2) & 0x1249249249249249ULL;
-    return v;
-}
-} // namespace detail
-
-/// Morton key of cell (a, b, c): bits interleaved as ...c1b1a1c0b0a0.
-[[nodiscard]] constexpr std::uint64_t morton_key(std::uint64_t a, std::uint64_t b,
-                                                 std::uint64_t c) noexcept {
-    return detail::spread_bits(a) | detail::spread_bits(b) << 1 | detail::spread_bits(c) << 2;
-}
-
-/// Slabs for morton_order: `count` slabs of about equal particle numbers along `axis` (0, 1, 2).
-struct Slabs {
-    std::size_t count = 1;
-    int axis = 2;
-};
-
-/// The permutation that sorts the owned particles along the Morton curve of cells of edge
-/// `cell_size` [m] (> 0; the typical particle diameter is a good choice). With slabs.count > 1
-/// the order is slab-major (slab 0 first, Morton order within each slab): the Simulation cuts
-/// its force blocks into consecutive index ranges, and slabs give those one flat interface
-/// each, where a cut through the Morton curve alone has a ragged one (the 30 600 bed: 3 413
-/// particles read across the cut, against ~1 000 estimated for a plane). Ties keep the current
-/// order, so the result is deterministic.
+/// The permutation that sorts the owned particles by cells of edge `cell_size` [m] (> 0; the
+/// largest particle diameter is a good choice): layer by layer along `layer_axis` (0, 1, 2),
+/// within a layer row by row along the longer of the other two axes (by the particles'
+/// extent), and along the shorter within a row, so consecutive rows are as close as they can
+/// be. Ties keep the current order, so the result is deterministic. At most 2^21 cells per
+/// axis.
 [[nodiscard]] inline std::vector<ParticleStore::Index>
-morton_order(const ParticleStore& p, double cell_size, Slabs slabs = {}) {
+layer_order(const ParticleStore& p, double cell_size, int layer_axis) {
     check::positive("cell_size", cell_size, "m");
-    check::in_range("Slabs::axis", slabs.axis, 0, 2);
+    check::in_range("layer_axis", layer_axis, 0, 2);
     const std::size_t n = p.owned_count();
     std::vector<ParticleStore::Index> order(n);
     if (n == 0)
         return order;
-    Vec3 lo = p.position(0);
-    for (ParticleStore::Index i = 1; i < n; ++i)
+    Vec3 lo = p.position(0), hi = lo;
+    for (ParticleStore::Index i = 1; i < n; ++i) {
         lo = lo.cwiseMin(p.position(i));
-    // Slab boundaries: the coordinates of every (n / count)-th particle along the axis (no
-    // extra arrays for one slab: the sort's peak memory is part of the per-particle budget).
-    std::vector<double> bounds;
-    if (slabs.count > 1) {
-        std::vector<double> along(n);
-        for (ParticleStore::Index i = 0; i < n; ++i)
-            along[i] = p.position(i)[slabs.axis];
-        for (std::size_t s = 1; s < slabs.count; ++s) {
-            const auto kth = along.begin() + static_cast<std::ptrdiff_t>(n * s / slabs.count);
-            std::nth_element(along.begin(), kth, along.end());
-            bounds.push_back(*kth);
-        }
-        std::sort(bounds.begin(), bounds.end());
+        hi = hi.cwiseMax(p.position(i));
     }
-    struct Keyed { // 16 bytes; ordered by slab, then curve, then current index
+    constexpr double max_cells = 1 << 21; // the bits of one axis in the key
+    const Vec3 cells = (hi - lo) / cell_size;
+    if (cells.maxCoeff() >= max_cells)
+        throw InvalidParameter("cell_size", cell_size,
+                               "[" + std::to_string((hi - lo).maxCoeff() / max_cells) +
+                                   ", inf) m (the particles' extent / 2^21 cells)");
+    // Axes from slowest to fastest in the key.
+    const int a = (layer_axis + 1) % 3, b = (layer_axis + 2) % 3;
+    const std::array<int, 3> axes = cells[a] >= cells[b] ? std::array{layer_axis, a, b}
+                                                         : std::array{layer_axis, b, a};
+    struct Keyed { // 16 bytes; ordered by cell, then current index
         std::uint64_t key;
-        std::uint32_t slab;
         ParticleStore::Index index;
         bool operator<(const Keyed& o) const noexcept {
-            return slab != o.slab ? slab < o.slab : key != o.key ? key < o.key : index < o.index;
+            return key != o.key ? key < o.key : index < o.index;
         }
     };
     std::vector<Keyed> keyed(n);
     for (ParticleStore::Index i = 0; i < n; ++i) {
-        const Vec3 x = p.position(i);
-        const Vec3 c = (x - lo) / cell_size;
-        const auto slab = static_cast<std::uint32_t>(
-            std::upper_bound(bounds.begin(), bounds.end(), x[slabs.axis]) - bounds.begin());
-        keyed[i] = {morton_key(static_cast<std::uint64_t>(c.x()), static_cast<std::uint64_t>(c.y()),
-                               static_cast<std::uint64_t>(c.z())),
-                    slab, i};
+        const Vec3 c = (p.position(i) - lo) / cell_size;
+        std::uint64_t key = 0;
+        for (const int axis : axes)
+            key = key << 21 | static_cast<std::uint64_t>(c[axis]);
+        keyed[i] = {key, i};
     }
     std::sort(keyed.begin(), keyed.end());
     for (std::size_t k = 0; k < n; ++k)

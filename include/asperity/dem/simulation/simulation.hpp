@@ -459,8 +459,7 @@ private:
         history_.detach(neighbours_.pairs(), particles_);
         const std::uint64_t builds = rebuilds_++;
         if (config_.sort_interval > 0 && builds % config_.sort_interval == 0) {
-            particles_.reorder(
-                morton_order(particles_, 2.0 * cutoff_.max_radius(), slabs_for_blocks()));
+            particles_.reorder(layer_order(particles_, 2.0 * cutoff_.max_radius(), layer_axis()));
             bind_walls();
         }
         build_neighbours();
@@ -468,15 +467,15 @@ private:
         partition_blocks();
     }
 
-    // One slab per force block, cut across the axis with the smallest interface: the area
-    // across it (from the particles' extent), doubled on a periodic axis, whose cut has a second
-    // interface at the periodic face. The 30 600 bed (20 d x 20 d x 65 d) is cut in z, the
-    // flat 3 400 bed in x.
-    [[nodiscard]] Slabs slabs_for_blocks() const {
-        Slabs slabs{config_.threads, 2};
+    // The layers of the re-sort are cut across the axis with the smallest area across it (from
+    // the particles' extent), doubled on a periodic axis, whose cut has a second interface at
+    // the periodic face: the smallest layers (a partner is at most one layer away in memory) and
+    // the flattest force-block interfaces. The 30 600 bed (20 d x 20 d x 65 d) is layered in z,
+    // the flat 3 400 bed in x.
+    [[nodiscard]] int layer_axis() const {
         const std::size_t n = particles_.owned_count();
-        if (slabs.count == 1 || n == 0)
-            return slabs;
+        if (n == 0)
+            return 2;
         Vec3 lo = particles_.position(0), hi = lo;
         for (Index i = 1; i < n; ++i) {
             lo = lo.cwiseMin(particles_.position(i));
@@ -484,15 +483,16 @@ private:
         }
         const Vec3 extent = hi - lo;
         double best = std::numeric_limits<double>::infinity();
+        int axis = 2;
         for (int a = 2; a >= 0; --a) { // ties go to z, then y
             const double area =
                 extent[(a + 1) % 3] * extent[(a + 2) % 3] * (boundary_.is_periodic(a) ? 2.0 : 1.0);
             if (area < best) {
                 best = area;
-                slabs.axis = a;
+                axis = a;
             }
         }
-        return slabs;
+        return axis;
     }
 
     // Structures that can split their check over parts() and their build over threads get

@@ -19,8 +19,8 @@ struct SimulationConfig {
     /// fixed value, with or without OpenMP; changing it changes the summation order of the
     /// force on a particle and so the last bits (docs/engine-core.md).
     std::size_t threads = 1;
-    /// Re-sort the particles along a Morton curve at every sort_interval-th neighbour rebuild
-    /// (1 = every rebuild, 0 = never). The first build is always sorted unless 0.
+    /// Re-sort the particles layer by layer (layer_order) at every sort_interval-th neighbour
+    /// rebuild (1 = every rebuild, 0 = never). The first build is always sorted unless 0.
     std::size_t sort_interval = 20;
     /// Sum the pair contacts' energy terms into step_energy() at every step (the energy budget
     /// needs it). false saves ~7 % of the pair loop; step_energy() then holds the analytic
