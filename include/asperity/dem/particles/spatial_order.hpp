@@ -46,8 +46,8 @@ layer_order(const ParticleStore& p, double cell_size, int layer_axis) {
                                    ", inf) m (the particles' extent / 2^21 cells)");
     // Axes from slowest to fastest in the key.
     const int a = (layer_axis + 1) % 3, b = (layer_axis + 2) % 3;
-    const std::array<int, 3> axes = cells[a] >= cells[b] ? std::array{layer_axis, a, b}
-                                                         : std::array{layer_axis, b, a};
+    const std::array<int, 3> axes =
+        cells[a] >= cells[b] ? std::array{layer_axis, a, b} : std::array{layer_axis, b, a};
     struct Keyed { // 16 bytes; ordered by cell, then current index
         std::uint64_t key;
         ParticleStore::Index index;
