@@ -73,6 +73,34 @@ TEST_CASE("all neighbour structures give bit-identical forces to all-pairs") {
     CHECK(verlet.neighbours().build_count() > 1);         // and rebuilt as particles moved
 }
 
+TEST_CASE("a wall moving into resting particles: a Verlet run finds every contact a scan finds") {
+    // The gas at rest (it falls 0.2 um in the run) and a lid coming down at 2 m/s: the lid moves
+    // 8 skins, at least 3 of them before it reaches the first sphere, while no particle moves
+    // enough to rebuild the Verlet list, so only the remade lists of particles near each wall
+    // can give it its contacts (a run that never remade them: 1 306 differences).
+    using Scanned = Simulation<SteelModel, CellList, VelocityVerlet<>, Box, PlaneWall, PlaneWall>;
+    using Listed = Simulation<SteelModel, VerletList, VelocityVerlet<>, Box, PlaneWall, PlaneWall>;
+    const auto floor = PlaneWall(Vec3::Zero(), Vec3::UnitZ(), 0);
+    const auto lid = PlaneWall(Vec3(0, 0, 3.15e-3), -Vec3::UnitZ(), 0, Vec3(0, 0, -2.0));
+    const auto table = TypePairTable<SteelModel::params>::uniform(test::steel_params());
+    const ParticleStore resting = test::random_spheres(250, 0.2e-3, 0.6e-3, Vec3(0, 0, 0),
+                                                       Vec3(8e-3, 8e-3, 3e-3), box, 0.0, 0.0, 1);
+    Scanned scan(resting, table, config(5e-8), box, CellList{}, floor, lid);
+    Listed listed(resting, table, config(5e-8), box, VerletList(0.05e-3), floor, lid);
+    int lid_touching = 0, differing = 0;
+    for (int s = 0; s < 4000; ++s) {
+        scan.step();
+        listed.step();
+        lid_touching += scan.wall_load(1).force.z() > 0.0;
+        differing += scan.wall_load(1).force != listed.wall_load(1).force;
+    }
+    for (ParticleStore::Index i = 0; i < scan.particles().owned_count(); ++i)
+        differing += scan.particles().position(i) != listed.particles().position(i);
+    CHECK(differing == 0);
+    CHECK(lid_touching > 1000); // the lid pressed on particles from step ~2800 (1 241 steps)
+    CHECK(listed.neighbours().build_count() < 4000 / 10);
+}
+
 namespace {
 // Hertz without its lane overload: a model of it is not lane-parallel, so the engine evaluates
 // its pairs one at a time.

@@ -45,3 +45,12 @@ TEST_CASE("outside a translating rod") {
     CHECK_THROWS_AS(CylinderWall(Vec3::Zero(), Vec3::UnitZ(), 0.0, CylinderWall::Side::inside, 0),
                     InvalidParameter);
 }
+
+TEST_CASE("a cylinder comes closer to a fixed point by its axis speed, never by its spin") {
+    static_assert(BoundedApproachWall<CylinderWall>);
+    const CylinderWall drum(Vec3::Zero(), Vec3::UnitY(), 0.05, CylinderWall::Side::inside, 0, 10.0);
+    CHECK(drum.approach_bound(1.0) == 0.0);
+    const CylinderWall rod(Vec3::Zero(), Vec3::UnitZ(), 0.01, CylinderWall::Side::outside, 0, 0.0,
+                           Vec3(3, 0, 4));
+    CHECK(rod.approach_bound(0.5) == doctest::Approx(2.5));
+}

@@ -15,6 +15,8 @@ using namespace asperity;
 using namespace asperity::dem;
 
 static_assert(SurfaceWall<MeshWall>);
+// A mesh does not bound its approach: the Simulation scans every particle for it each step.
+static_assert(!BoundedApproachWall<MeshWall>);
 
 namespace {
 std::vector<WallContactPoint> contacts(const MeshWall& w, const Vec3& x, double reach) {

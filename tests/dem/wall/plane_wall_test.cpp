@@ -26,3 +26,10 @@ TEST_CASE("a plane reports the foot point of particles in front of it within rea
     CHECK(wall.point() == Vec3(0.2, 0, 1));
     CHECK_THROWS_AS(PlaneWall(Vec3::Zero(), Vec3::Zero(), 0), InvalidParameter);
 }
+
+TEST_CASE("a plane comes closer to a fixed point only by its speed along the normal") {
+    const PlaneWall wall(Vec3::Zero(), Vec3(0, 0, 2), 0, Vec3(3, 0, -0.5));
+    static_assert(BoundedApproachWall<PlaneWall>);
+    CHECK(wall.approach_bound(2.0) == doctest::Approx(1.0));
+    CHECK(PlaneWall(Vec3::Zero(), Vec3::UnitZ(), 0, Vec3(3, 4, 0)).approach_bound(2.0) == 0.0);
+}

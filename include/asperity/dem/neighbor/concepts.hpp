@@ -19,7 +19,9 @@ namespace asperity::dem {
 template <class N>
 concept NeighbourStructure = std::default_initializable<N> &&
     requires(N& n, const N& cn, const ParticleStore& p, const Open& b, const PairCutoff& c) {
-    /// Extra distance [m] beyond the cut-off kept in the list (0 when rebuilt every step).
+    /// Extra distance [m] beyond the cut-off kept in the list (0 when rebuilt every step). A
+    /// structure with skin() > 0 needs a rebuild once a particle has moved more than skin() / 2
+    /// since its build (the Simulation's analytic-wall candidates rely on that bound too).
     { cn.skin() } -> std::convertible_to<double>;
     /// True when the list no longer covers every interacting pair (or was never built).
     { cn.needs_rebuild(p, b) } -> std::same_as<bool>;

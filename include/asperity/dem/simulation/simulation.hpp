@@ -121,6 +121,7 @@ public:
     /// benchmarks of the force loop, and after editing particles by hand).
     void refresh_forces() {
         update_neighbours();
+        forget_wall_candidates(); // the walls may have been moved by hand
         NoObserver none;
         compute_forces<ForcePass{.commit = false, .energy = true}>(none, time_);
     }
@@ -283,6 +284,12 @@ private:
         StepEnergy energy;
         Worst worst;
     };
+    // The free particles near one BoundedApproachWall (wall_candidates), ascending.
+    struct WallCandidates {
+        std::vector<Index> near;
+        double wall_time = 0.0; // when the walls stood where the list was made [s]
+        bool valid = false;
+    };
 
     // ---- set-up ----------------------------------------------------------------------------
     PairCutoff validate_and_cutoff() {
@@ -403,6 +410,7 @@ private:
 
     // ---- step parts ------------------------------------------------------------------------
     void move_walls(double t, double dt) {
+        wall_time_ = t;
         std::size_t k = 0;
         std::apply(
             [&](auto&... w) {
@@ -504,6 +512,7 @@ private:
             return neighbours_.needs_rebuild(particles_, boundary_);
     }
     void build_neighbours() {
+        forget_wall_candidates();
         if constexpr (requires {
                           neighbours_.build(particles_, boundary_, cutoff_, config_.threads);
                       })
@@ -984,6 +993,7 @@ private:
             constexpr bool observed = requires(Observer & o, const ContactRecord<result>& r) {
                 o.on_contact(r);
             };
+            refresh_wall_candidates();
             wall_parts_.resize(parts_.size() - 1);
             detail::for_each_part(
                 parts_, particles_.owned_count(),
@@ -1041,9 +1051,9 @@ private:
         const Vec3 centre = wall.torque_centre();
         const std::uint32_t t_w = wall.type();
         const double dt = config_.time_step;
-        for (auto i = static_cast<Index>(begin); i < end; ++i) {
+        const auto visit = [&](Index i) {
             if (!particles_.is_free(i))
-                continue;
+                return;
             const double r_i = particles_.radius(i);
             const std::uint32_t t_i = particles_.type(i);
             const Vec3& x_i = particles_.position(i);
@@ -1076,7 +1086,71 @@ private:
                         observer.on_contact(ContactRecord<result>{
                             particles_.id(i), ParticleStore::invalid_id, k, g, r});
                 });
+        };
+        const WallCandidates& c = wall_candidates_[static_cast<std::size_t>(k)];
+        if (c.valid) {
+            const auto first = std::lower_bound(c.near.begin(), c.near.end(), begin);
+            for (auto it = first; it != c.near.end() && *it < end; ++it)
+                visit(*it);
+        } else {
+            for (auto i = static_cast<Index>(begin); i < end; ++i)
+                visit(i);
         }
+    }
+
+    // Candidates of wall contact: the free particles within reach + 1.5 skin of a
+    // BoundedApproachWall when the list is made. Every particle stays within skin / 2 of where
+    // it was at the last neighbour build (NeighbourStructure::skin), so within skin of where it
+    // was when the list was made (at or after that build); the list is made again at every
+    // neighbour build and once the wall may have come skin / 2 closer. So a particle off the
+    // list is farther from the wall than its reach: the contacts, and so the results, are
+    // those of a scan of every particle. Walls without the bound, and structures without a
+    // skin (rebuilt every step), are scanned.
+    void refresh_wall_candidates() {
+        const double skin = neighbours_.skin();
+        if (!(skin > 0.0))
+            return;
+        std::size_t k = 0;
+        std::apply(
+            [&](const auto&... walls) {
+                (
+                    [&](const auto& wall) {
+                        using W = std::decay_t<decltype(wall)>;
+                        if constexpr (BoundedApproachWall<W>) {
+                            WallCandidates& c = wall_candidates_[k];
+                            if (!c.valid || wall.approach_bound(
+                                                std::abs(wall_time_ - c.wall_time)) > 0.5 * skin)
+                                find_wall_candidates(wall, 1.5 * skin, c);
+                        }
+                        ++k;
+                    }(walls),
+                    ...);
+            },
+            walls_);
+    }
+
+    void forget_wall_candidates() noexcept {
+        for (WallCandidates& c : wall_candidates_)
+            c.valid = false;
+    }
+
+    template <class W>
+    void find_wall_candidates(const W& wall, double margin, WallCandidates& c) {
+        c.near.clear();
+        const std::uint32_t t_w = wall.type();
+        for (Index i = 0; i < particles_.owned_count(); ++i) {
+            if (!particles_.is_free(i))
+                continue;
+            const double reach =
+                particles_.radius(i) + cutoff_.range(particles_.type(i), t_w) + margin;
+            bool near = false;
+            wall.for_each_contact(particles_.position(i), reach,
+                                  [&](const WallContactPoint&) { near = true; });
+            if (near)
+                c.near.push_back(i);
+        }
+        c.wall_time = wall_time_;
+        c.valid = true;
     }
 
     void measure_particle_walls() {
@@ -1157,6 +1231,8 @@ private:
     std::vector<double> part_sums_;        // check_finite's, one per part
     std::vector<double> row_cost_;         // partition_blocks's estimate per row
     std::vector<WallPart> wall_parts_;
+    std::array<WallCandidates, wall_count> wall_candidates_;
+    double wall_time_ = 0.0;        // time the walls were last moved to [s]
     std::vector<Index> prescribed_; // wall-group members, wrapped every step
     std::array<WallLoad, wall_count> wall_loads_{};
     StepEnergy energy_;

@@ -46,6 +46,15 @@ concept SurfaceWall = requires(const W& cw, W& w, const Vec3& x, double reach, d
     { cw.torque_centre() } -> std::convertible_to<Vec3>;
 };
 
+/// A surface wall that bounds its own motion: over `duration` [s] no point of it comes closer
+/// to a point fixed in space than approach_bound(duration) [m]. The Simulation then looks for
+/// contacts only among the particles near it (made again at each neighbour rebuild and once
+/// the wall may have come skin / 2 closer) instead of scanning every particle every step.
+template <class W>
+concept BoundedApproachWall = SurfaceWall<W> && requires(const W& w, double duration) {
+    { w.approach_bound(duration) } -> std::convertible_to<double>;
+};
+
 template <class W>
 concept ParticleWall = requires(const W& cw, W& w, ParticleStore& p, const ParticleStore& cp,
                                 double t, double dt, const WallLoad& load, const Vec3& g) {

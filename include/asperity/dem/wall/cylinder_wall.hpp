@@ -41,6 +41,10 @@ public:
     [[nodiscard]] Vec3 torque_centre() const noexcept { return point_; }
 
     void move_to(double t) noexcept { point_ = origin_ + t * velocity_; }
+    /// Spinning about its axis moves no surface point; the axis translates at |velocity| [m].
+    [[nodiscard]] double approach_bound(double duration) const noexcept {
+        return velocity_.norm() * duration;
+    }
 
     template <class Sink>
     void for_each_contact(const Vec3& x, double reach, Sink&& sink) const {

@@ -6,6 +6,7 @@
 #include "asperity/core/error.hpp"
 #include "asperity/dem/wall/concepts.hpp"
 
+#include <cmath>
 #include <cstdint>
 
 namespace asperity::dem {
@@ -28,6 +29,10 @@ public:
     [[nodiscard]] Vec3 torque_centre() const noexcept { return point_; }
 
     void move_to(double t) noexcept { point_ = origin_ + t * velocity_; }
+    /// Only the velocity along the normal brings the plane closer to a point [m].
+    [[nodiscard]] double approach_bound(double duration) const noexcept {
+        return std::abs(velocity_.dot(normal_)) * duration;
+    }
 
     template <class Sink>
     void for_each_contact(const Vec3& x, double reach, Sink&& sink) const {
