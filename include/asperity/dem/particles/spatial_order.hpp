@@ -9,6 +9,7 @@
 // applies the order (every field follows) and the contact history is re-attached by particle id
 // afterwards (ContactHistory).
 #include "asperity/core/error.hpp"
+#include "asperity/dem/particles/bounding_box.hpp"
 #include "asperity/dem/particles/particle_store.hpp"
 
 #include <algorithm>
@@ -33,11 +34,7 @@ layer_order(const ParticleStore& p, double cell_size, int layer_axis) {
     std::vector<ParticleStore::Index> order(n);
     if (n == 0)
         return order;
-    Vec3 lo = p.position(0), hi = lo;
-    for (ParticleStore::Index i = 1; i < n; ++i) {
-        lo = lo.cwiseMin(p.position(i));
-        hi = hi.cwiseMax(p.position(i));
-    }
+    const auto [lo, hi] = bounding_box(p.positions().first(n));
     constexpr double max_cells = 1 << 21; // the bits of one axis in the key
     const Vec3 cells = (hi - lo) / cell_size;
     if (cells.maxCoeff() >= max_cells)

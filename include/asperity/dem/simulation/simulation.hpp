@@ -23,6 +23,7 @@
 #include "asperity/dem/history/wall_contact_history.hpp"
 #include "asperity/dem/integrate/concepts.hpp"
 #include "asperity/dem/neighbor/concepts.hpp"
+#include "asperity/dem/particles/bounding_box.hpp"
 #include "asperity/dem/particles/particle_store.hpp"
 #include "asperity/dem/particles/spatial_order.hpp"
 #include "asperity/dem/simulation/contact_record.hpp"
@@ -484,11 +485,7 @@ private:
         const std::size_t n = particles_.owned_count();
         if (n == 0)
             return 2;
-        Vec3 lo = particles_.position(0), hi = lo;
-        for (Index i = 1; i < n; ++i) {
-            lo = lo.cwiseMin(particles_.position(i));
-            hi = hi.cwiseMax(particles_.position(i));
-        }
+        const auto [lo, hi] = bounding_box(particles_.positions().first(n));
         const Vec3 extent = hi - lo;
         double best = std::numeric_limits<double>::infinity();
         int axis = 2;

@@ -22,6 +22,7 @@
 // the cells over threads changes nothing in it. All buffers are reused between builds.
 #include "asperity/dem/boundary/periodic.hpp"
 #include "asperity/dem/neighbor/detail/half_list_builder.hpp"
+#include "asperity/dem/particles/bounding_box.hpp"
 #include "asperity/dem/simulation/detail/parallel.hpp"
 
 #include <algorithm>
@@ -319,11 +320,7 @@ private:
         std::nth_element(radii_.begin(), radii_.begin() + n / 2, radii_.end());
         const double extra = cutoff.max_range() + skin;
         const double target = 2.0 * radii_[n / 2] + extra;
-        Vec3 lo = x[0], hi = x[0];
-        for (std::size_t i = 1; i < n; ++i) {
-            lo = lo.cwiseMin(x[i]);
-            hi = hi.cwiseMax(x[i]);
-        }
+        const auto [lo, hi] = bounding_box(x.first(n));
         double edge = target;
         for (;;) {
             std::size_t cells = 1;
