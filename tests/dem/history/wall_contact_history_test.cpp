@@ -10,47 +10,109 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <vector>
 
 using namespace asperity;
 using namespace asperity::dem;
 
-TEST_CASE("wall contact history is kept while active and erased when released") {
-    struct S {
-        double s = 0.0;
-    };
+namespace {
+struct S {
+    double s = 0.0;
+};
+} // namespace
+
+TEST_CASE("a committing step keeps exactly what it committed as active") {
     WallContactHistory<S> h;
-    const WallContactKey a{7, 0, 0}, b{7, 1, 0}, c{7, 0, 3};
-    CHECK(h.get(a).s == 0.0); // a new contact starts from the default state
-    h.commit(a, {1.5}, true);
-    h.commit(b, {2.5}, true);
-    h.commit(c, {3.5}, true);
+    const WallContactKey a{7, 0, 0}, b{7, 1, 0}, c{7, 0, 3}, d{8, 0, 0};
+    CHECK(h.reader(0, 0).get(3, 0).s == 0.0); // a new contact starts from the default state
+    h.commit(a, 3, {1.5}, true);
+    h.commit(c, 3, {3.5}, true);
+    h.commit(d, 5, {4.5}, false); // released
+    h.commit(b, 3, {2.5}, true);
+    CHECK(h.size() == 0); // nothing changes before the step ends
+    h.finish_step();
     CHECK(h.size() == 3);
-    CHECK(h.get(a).s == 1.5);
-    CHECK(h.get(c).s == 3.5);
-    h.commit(b, {9.0}, false);
-    CHECK(h.size() == 2);
-    CHECK(h.get(b).s == 0.0);
-    h.sweep(); // a and c were committed since the last (no) sweep: kept
-    CHECK(h.size() == 2);
-    h.sweep(); // particle 7 removed (or out of reach): nothing committed, all erased
+    auto wall0 = h.reader(0, 0);
+    CHECK(wall0.get(3, 3).s == 3.5); // several contacts of one particle, in any order
+    CHECK(wall0.get(3, 0).s == 1.5);
+    CHECK(wall0.get(5, 0).s == 0.0);
+    CHECK(h.reader(1, 0).get(3, 0).s == 2.5);
+    CHECK(h.reader(2, 0).get(3, 0).s == 0.0); // a wall with no contacts
+
+    h.commit(a, 3, {1.7}, true); // b's and c's points left the walls' reach: not reported
+    h.finish_step();
+    CHECK(h.size() == 1);
+    CHECK(h.reader(0, 0).get(3, 0).s == 1.7);
+    CHECK(h.reader(0, 0).get(3, 3).s == 0.0); // a later contact starts from an empty spring
+    CHECK(h.reader(1, 0).get(3, 0).s == 0.0);
+    h.finish_step(); // nothing committed: all gone
     CHECK(h.size() == 0);
 }
 
-TEST_CASE("sweep erases the contacts not committed since the last sweep") {
-    struct S {
-        double s = 0.0;
-    };
+TEST_CASE("a reader walks forward from its first index") {
     WallContactHistory<S> h;
-    const WallContactKey a{1, 0, 0}, b{2, 0, 5};
-    h.commit(a, {1.0}, true);
-    h.commit(b, {2.0}, true);
-    h.sweep(); // both seen this step
-    CHECK(h.size() == 2);
-    h.commit(a, {1.5}, true); // b's point left the wall's reach: the wall reported nothing
-    h.sweep();
-    CHECK(h.size() == 1);
-    CHECK(h.get(a).s == 1.5);
-    CHECK(h.get(b).s == 0.0); // a later contact with b starts from an empty spring
+    for (const ParticleStore::Index i : {1u, 4u, 9u})
+        h.commit({i, 0, 0}, i, {double(i)}, true);
+    h.finish_step();
+    auto all = h.reader(0, 0);
+    CHECK(all.get(0, 0).s == 0.0);
+    CHECK(all.get(1, 0).s == 1.0);
+    CHECK(all.get(5, 0).s == 0.0);
+    CHECK(all.get(9, 0).s == 9.0);
+    CHECK(all.get(10, 0).s == 0.0);
+    auto from_two = h.reader(0, 2); // a part that starts at index 2
+    CHECK(from_two.get(4, 0).s == 4.0);
+    CHECK(from_two.get(9, 0).s == 9.0);
+}
+
+TEST_CASE("after a re-sort or a removal the entries follow their particles by id") {
+    ParticleStore p;
+    for (int n = 0; n < 4; ++n) {
+        ParticleSpec a;
+        a.radius = 1e-3;
+        a.density = 1000;
+        a.position = Vec3(0.01 * n, 0, 0);
+        p.add(a);
+    }
+    WallContactHistory<S> h;
+    h.follow(p);
+    for (ParticleStore::Index i = 0; i < 4; ++i)
+        h.commit({p.id(i), 0, 0}, i, {10.0 + double(p.id(i))}, true);
+    h.finish_step();
+    const std::vector<ParticleStore::Index> reversed{3, 2, 1, 0};
+    p.reorder(reversed);
+    h.follow(p);
+    auto r = h.reader(0, 0);
+    for (ParticleStore::Index i = 0; i < 4; ++i)
+        CHECK(r.get(i, 0).s == 10.0 + double(p.id(i)));
+    const ParticleStore::Id gone = p.id(1);
+    p.remove_if([](ParticleStore::Index i) { return i == 1; });
+    h.follow(p);
+    CHECK(h.size() == 3);
+    auto after = h.reader(0, 0);
+    for (ParticleStore::Index i = 0; i < 3; ++i) {
+        CHECK(p.id(i) != gone);
+        CHECK(after.get(i, 0).s == 10.0 + double(p.id(i)));
+    }
+}
+
+TEST_CASE("a restored history is indexed for the store it is restored into") {
+    ParticleStore p;
+    for (int n = 0; n < 3; ++n) {
+        ParticleSpec a;
+        a.radius = 1e-3;
+        a.density = 1000;
+        a.position = Vec3(0.01 * n, 0, 0);
+        p.add(a);
+    }
+    const std::vector<ParticleStore::Index> order{2, 0, 1};
+    p.reorder(order);
+    WallContactHistory<S> h;
+    h.restore({{{p.id(0), 1, 0}, {5.0}}, {{p.id(2), 1, 4}, {6.0}}, {{99, 1, 0}, {7.0}}}, p);
+    CHECK(h.size() == 2); // particle id 99 does not exist
+    auto r = h.reader(1, 0);
+    CHECK(r.get(0, 0).s == 5.0);
+    CHECK(r.get(2, 4).s == 6.0);
 }
 
 namespace {

@@ -2,16 +2,24 @@
 // History of particle-wall contacts for analytic walls (plane, cylinder, mesh), keyed by
 // (particle id, wall index, contact key) where the key tells apart several contacts of one
 // particle with one wall (e.g. the triangle id of a mesh; 0 for a plane). Keyed by id, it
-// survives re-sorting. An entry is erased when the model reports the contact inactive, and,
-// because a wall reports only the points within reach (so the model never sees a contact
-// that left it), also at the sweep() after each committing step for every contact that was
-// not committed in that step (out of reach, another triangle of a mesh, a removed particle).
+// survives re-sorting.
+//
+// Storage: per wall, a flat array of the contacts that were active at the last committing
+// step, ordered by particle index as the Simulation visits them (ascending index, parts in
+// order). A step reads it with a Reader that walks forward with the particles, so a look-up
+// is a sequential read instead of a hash probe into memory scattered over the heap (measured:
+// docs/engine-core.md, Walls). A committing step writes the new arrays from its commits:
+// what it did not commit as active (released, out of reach — a wall reports only the points
+// within reach —, another triangle of a mesh, a removed particle) is gone. After the particle
+// store's layout changes (re-sort, insertion, removal) the entries are re-indexed by id
+// (follow()).
 // Orientation: i is the particle, j the wall; fields keep the pair-history meaning.
 #include "asperity/dem/particles/particle_store.hpp"
 
+#include <algorithm>
 #include <cstdint>
-#include <functional>
-#include <unordered_map>
+#include <utility>
+#include <vector>
 
 namespace asperity::dem {
 
@@ -22,61 +30,115 @@ struct WallContactKey {
     friend bool operator==(const WallContactKey&, const WallContactKey&) = default;
 };
 
-struct WallContactKeyHash {
-    std::size_t operator()(const WallContactKey& k) const noexcept {
-        const std::uint64_t mixed = k.particle * 0x9E3779B97F4A7C15ULL ^
-                                    (std::uint64_t{k.wall} << 32 | k.key) * 0xC2B2AE3D27D4EB4FULL;
-        return static_cast<std::size_t>(mixed ^ (mixed >> 29));
-    }
-};
-
 template <class State>
 class WallContactHistory {
+    struct Entry {
+        WallContactKey key;
+        ParticleStore::Index index; // the particle's index when stored (see follow())
+        State state;
+    };
+
 public:
-    /// The stored state, or a default (empty) state for a new contact.
-    [[nodiscard]] State get(const WallContactKey& k) const {
-        const auto it = map_.find(k);
-        return it == map_.end() ? State{} : it->second.state;
-    }
-    /// Commits the evaluated state: kept (and marked seen in this step) when active, erased
-    /// otherwise.
-    void commit(const WallContactKey& k, const State& s, bool active) {
-        const auto it = map_.find(k);
-        const bool seen = it != map_.end() && it->second.sweep == sweeps_;
-        if (active) {
-            committed_ += !seen;
-            if (it == map_.end())
-                map_.emplace(k, Entry{s, sweeps_});
-            else
-                it->second = Entry{s, sweeps_};
-        } else if (it != map_.end()) {
-            committed_ -= seen;
-            map_.erase(it);
+    using Index = ParticleStore::Index;
+
+    /// Reads one wall's stored states for non-decreasing particle indices.
+    class Reader {
+    public:
+        /// The stored state of the contact `key` of particle index `i` with this wall, or the
+        /// default (empty) state for a new contact. `i` must not decrease between calls.
+        [[nodiscard]] State get(Index i, std::uint32_t key) noexcept {
+            while (at_ != end_ && at_->index < i)
+                ++at_;
+            for (const Entry* e = at_; e != end_ && e->index == i; ++e)
+                if (e->key.key == key)
+                    return e->state;
+            return State{};
         }
+
+    private:
+        friend class WallContactHistory;
+        Reader(const Entry* at, const Entry* end) noexcept : at_(at), end_(end) {}
+        const Entry* at_;
+        const Entry* end_;
+    };
+
+    /// A Reader of wall `wall`'s contacts from particle index `first` on.
+    [[nodiscard]] Reader reader(std::uint32_t wall, Index first) const noexcept {
+        if (wall >= walls_.size())
+            return {nullptr, nullptr};
+        const std::vector<Entry>& e = walls_[wall];
+        const auto at = std::lower_bound(e.begin(), e.end(), first,
+                                         [](const Entry& x, Index i) { return x.index < i; });
+        return {e.data() + (at - e.begin()), e.data() + e.size()};
     }
-    /// Ends a committing step: erases the entries not committed since the last sweep. Free
-    /// when every stored contact was committed (the common case).
-    void sweep() {
-        if (committed_ != map_.size())
-            std::erase_if(map_, [this](const auto& e) { return e.second.sweep != sweeps_; });
-        committed_ = 0;
-        ++sweeps_;
+
+    /// Records the state a committing step evaluated for particle index `i` (kept when
+    /// `active`). Within one wall, calls must come in ascending index; the stored history
+    /// changes only at finish_step().
+    void commit(const WallContactKey& k, Index i, const State& s, bool active) {
+        if (!active)
+            return;
+        if (k.wall >= next_.size())
+            next_.resize(k.wall + 1);
+        next_[k.wall].push_back({k, i, s});
     }
-    [[nodiscard]] std::size_t size() const noexcept { return map_.size(); }
+    /// Ends a committing step: the history becomes what it committed as active.
+    void finish_step() {
+        if (next_.size() < walls_.size())
+            next_.resize(walls_.size());
+        walls_.swap(next_);
+        for (std::vector<Entry>& e : next_)
+            e.clear(); // keeps the capacity for the next step
+    }
+
+    /// Re-indexes the entries by particle id after the store's layout changed (a no-op
+    /// otherwise); the entries of removed particles are dropped.
+    void follow(const ParticleStore& p) {
+        if (p.layout_version() == layout_version_)
+            return;
+        for (std::vector<Entry>& wall : walls_) {
+            std::erase_if(wall, [&](Entry& e) {
+                e.index = p.index_of_unchecked(e.key.particle);
+                return e.index == ParticleStore::invalid_index;
+            });
+            std::stable_sort(wall.begin(), wall.end(),
+                             [](const Entry& a, const Entry& b) { return a.index < b.index; });
+        }
+        layout_version_ = p.layout_version();
+    }
+
+    /// Replaces the history by `entries` (a checkpoint's), indexed for the store `p`.
+    void restore(const std::vector<std::pair<WallContactKey, State>>& entries,
+                 const ParticleStore& p) {
+        for (std::vector<Entry>& e : walls_)
+            e.clear();
+        for (const auto& [key, state] : entries) {
+            if (key.wall >= walls_.size())
+                walls_.resize(key.wall + 1);
+            walls_[key.wall].push_back({key, 0, state});
+        }
+        layout_version_ = p.layout_version() + 1; // forces the re-indexing
+        follow(p);
+    }
+
+    [[nodiscard]] std::size_t size() const noexcept {
+        std::size_t n = 0;
+        for (const std::vector<Entry>& e : walls_)
+            n += e.size();
+        return n;
+    }
+    /// Calls f(key, state) for every stored contact.
     template <class F>
     void for_each(F&& f) const {
-        for (const auto& [k, e] : map_)
-            f(k, e.state);
+        for (const std::vector<Entry>& wall : walls_)
+            for (const Entry& e : wall)
+                f(e.key, e.state);
     }
 
 private:
-    struct Entry {
-        State state;
-        std::uint64_t sweep; // sweeps_ when last committed
-    };
-    std::unordered_map<WallContactKey, Entry, WallContactKeyHash> map_;
-    std::size_t committed_ = 0; // entries committed since the last sweep
-    std::uint64_t sweeps_ = 0;
+    std::vector<std::vector<Entry>> walls_; // per wall, by particle index
+    std::vector<std::vector<Entry>> next_;  // what the current committing step keeps
+    std::uint64_t layout_version_ = 0;
 };
 
 } // namespace asperity::dem

@@ -206,9 +206,7 @@ public:
                     const std::vector<std::pair<WallContactKey, state>>& walls) {
         history_.restore(pairs);
         const std::size_t installed = history_.attach(neighbours_.pairs(), particles_);
-        for (const auto& [key, s] : walls)
-            wall_history_.commit(key, s, true);
-        wall_history_.sweep(); // the next step drops what it does not see, as the saved run
+        wall_history_.restore(walls, particles_);
         return installed;
     }
 
@@ -276,6 +274,7 @@ private:
     };
     struct WallCommit {
         WallContactKey key;
+        Index index;
         state next;
         bool active;
     };
@@ -991,6 +990,7 @@ private:
                 o.on_contact(r);
             };
             refresh_wall_candidates();
+            wall_history_.follow(particles_);
             wall_parts_.resize(parts_.size() - 1);
             detail::for_each_part(
                 parts_, particles_.owned_count(),
@@ -1015,10 +1015,10 @@ private:
                     worst_ = w.worst;
                 if constexpr (P.commit)
                     for (const WallCommit& c : w.commits)
-                        wall_history_.commit(c.key, c.next, c.active);
+                        wall_history_.commit(c.key, c.index, c.next, c.active);
             }
             if constexpr (P.commit)
-                wall_history_.sweep();
+                wall_history_.finish_step();
         }
     }
 
@@ -1048,6 +1048,8 @@ private:
         const Vec3 centre = wall.torque_centre();
         const std::uint32_t t_w = wall.type();
         const double dt = config_.time_step;
+        auto history =
+            wall_history_.reader(static_cast<std::uint32_t>(k), static_cast<Index>(begin));
         const auto visit = [&](Index i) {
             if (!particles_.is_free(i))
                 return;
@@ -1062,9 +1064,9 @@ private:
                                          particles_.angular_velocity(i), r_i, particles_.mass(i)};
                     const ContactGeometry g =
                         sphere_wall(body, c.point, c.velocity, c.angular_velocity, dt);
-                    const result r = Model::evaluate(params_(t_i, t_w), g, wall_history_.get(key));
+                    const result r = Model::evaluate(params_(t_i, t_w), g, history.get(i, c.key));
                     if constexpr (P.commit)
-                        part.commits.push_back({key, r.state, r.active});
+                        part.commits.push_back({key, i, r.state, r.active});
                     if (!r.active)
                         return;
                     particles_.force(i) += r.force_i;
