@@ -59,7 +59,6 @@ TEST_CASE("select, any and the state helpers act lane by lane") {
     for (std::size_t l = 0; l < lanes::width; ++l)
         CHECK(r[l] == (x[l] > 0.0 ? std::sqrt(x[l]) : -1.0));
     CHECK(lanes::any(positive));
-    CHECK_FALSE(lanes::all(positive));
     CHECK_FALSE(lanes::any(v > 100.0));
     CHECK(lanes::select(true, 2.0, 3.0) == 2.0);
 

@@ -88,9 +88,6 @@ using RealOf = std::conditional_t<std::is_same_v<V, Real> || std::is_same_v<V, V
 [[nodiscard]] ASPERITY_HOT_INLINE bool any(bool m) noexcept {
     return m;
 }
-[[nodiscard]] ASPERITY_HOT_INLINE bool all(bool m) noexcept {
-    return m;
-}
 [[nodiscard]] ASPERITY_HOT_INLINE double sqrt(double x) noexcept {
     return std::sqrt(x);
 }
@@ -127,9 +124,6 @@ using RealOf = std::conditional_t<std::is_same_v<V, Real> || std::is_same_v<V, V
 }
 [[nodiscard]] ASPERITY_HOT_INLINE bool any(const Mask& m) {
     return stdx::any_of(m);
-}
-[[nodiscard]] ASPERITY_HOT_INLINE bool all(const Mask& m) {
-    return stdx::all_of(m);
 }
 [[nodiscard]] ASPERITY_HOT_INLINE Real sqrt(const Real& x) {
     return stdx::sqrt(x);

@@ -19,6 +19,18 @@ namespace {
 struct S {
     double s = 0.0;
 };
+
+ParticleStore spheres_in_a_row(int count) {
+    ParticleStore p;
+    for (int n = 0; n < count; ++n) {
+        ParticleSpec a;
+        a.radius = 1e-3;
+        a.density = 1000;
+        a.position = Vec3(0.01 * n, 0, 0);
+        p.add(a);
+    }
+    return p;
+}
 } // namespace
 
 TEST_CASE("a committing step keeps exactly what it committed as active") {
@@ -66,14 +78,7 @@ TEST_CASE("a reader walks forward from its first index") {
 }
 
 TEST_CASE("after a re-sort or a removal the entries follow their particles by id") {
-    ParticleStore p;
-    for (int n = 0; n < 4; ++n) {
-        ParticleSpec a;
-        a.radius = 1e-3;
-        a.density = 1000;
-        a.position = Vec3(0.01 * n, 0, 0);
-        p.add(a);
-    }
+    ParticleStore p = spheres_in_a_row(4);
     WallContactHistory<S> h;
     h.follow(p);
     for (ParticleStore::Index i = 0; i < 4; ++i)
@@ -97,14 +102,7 @@ TEST_CASE("after a re-sort or a removal the entries follow their particles by id
 }
 
 TEST_CASE("a restored history is indexed for the store it is restored into") {
-    ParticleStore p;
-    for (int n = 0; n < 3; ++n) {
-        ParticleSpec a;
-        a.radius = 1e-3;
-        a.density = 1000;
-        a.position = Vec3(0.01 * n, 0, 0);
-        p.add(a);
-    }
+    ParticleStore p = spheres_in_a_row(3);
     const std::vector<ParticleStore::Index> order{2, 0, 1};
     p.reorder(order);
     WallContactHistory<S> h;
