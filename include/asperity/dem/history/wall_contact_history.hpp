@@ -8,7 +8,7 @@
 // step, ordered by particle index as the Simulation visits them (ascending index, parts in
 // order). A step reads it with a Reader that walks forward with the particles, so a look-up
 // is a sequential read instead of a hash probe into memory scattered over the heap (measured:
-// docs/engine-core.md, Walls). A committing step writes the new arrays from its commits:
+// docs/engine-core.md, Performance). A committing step writes the new arrays from its commits:
 // what it did not commit as active (released, out of reach — a wall reports only the points
 // within reach —, another triangle of a mesh, a removed particle) is gone. After the particle
 // store's layout changes (re-sort, insertion, removal) the entries are re-indexed by id
@@ -94,17 +94,8 @@ public:
     /// Re-indexes the entries by particle id after the store's layout changed (a no-op
     /// otherwise); the entries of removed particles are dropped.
     void follow(const ParticleStore& p) {
-        if (p.layout_version() == layout_version_)
-            return;
-        for (std::vector<Entry>& wall : walls_) {
-            std::erase_if(wall, [&](Entry& e) {
-                e.index = p.index_of_unchecked(e.key.particle);
-                return e.index == ParticleStore::invalid_index;
-            });
-            std::stable_sort(wall.begin(), wall.end(),
-                             [](const Entry& a, const Entry& b) { return a.index < b.index; });
-        }
-        layout_version_ = p.layout_version();
+        if (p.layout_version() != layout_version_)
+            reindex(p);
     }
 
     /// Replaces the history by `entries` (a checkpoint's), indexed for the store `p`.
@@ -117,8 +108,7 @@ public:
                 walls_.resize(key.wall + 1);
             walls_[key.wall].push_back({key, 0, state});
         }
-        layout_version_ = p.layout_version() + 1; // forces the re-indexing
-        follow(p);
+        reindex(p);
     }
 
     [[nodiscard]] std::size_t size() const noexcept {
@@ -136,6 +126,18 @@ public:
     }
 
 private:
+    void reindex(const ParticleStore& p) {
+        for (std::vector<Entry>& wall : walls_) {
+            std::erase_if(wall, [&](Entry& e) {
+                e.index = p.index_of_unchecked(e.key.particle);
+                return e.index == ParticleStore::invalid_index;
+            });
+            std::stable_sort(wall.begin(), wall.end(),
+                             [](const Entry& a, const Entry& b) { return a.index < b.index; });
+        }
+        layout_version_ = p.layout_version();
+    }
+
     std::vector<std::vector<Entry>> walls_; // per wall, by particle index
     std::vector<std::vector<Entry>> next_;  // what the current committing step keeps
     std::uint64_t layout_version_ = 0;
