@@ -762,6 +762,9 @@ private:
     // computed. 8 beat 4 and 16; the 8-byte arrays (radius, 1/m) hold 8 particles per line and
     // gain nothing (docs/engine-core.md, Performance).
     static constexpr std::uint32_t prefetch_distance = 8;
+    // History slots are requested this many listed pairs ahead (~1.5 kB): 64 and 192 gained
+    // +6 and +7 % at 275 400 (three interleaved rounds), nothing measurable at 3 400.
+    static constexpr std::uint32_t state_prefetch_distance = 64;
     // Listed pairs sifted at a time by sift_block: ~60 in range, i.e. ~8 lane groups per chunk
     // with one short group (128 beat 64 in two A/B pairs with lanes, +3 and +8 % at 30 600).
     static constexpr std::uint32_t sift_chunk = 128;
@@ -780,6 +783,54 @@ private:
         Vec3 branch;     // x_i - x_j, minimum image
     };
 
+    // Where pass 1 of sift_block stands: the current row, where it ends in the list, and
+    // whether its partners need the minimum image.
+    struct SiftRow {
+        std::uint32_t i, end_k;
+        bool minimum_image;
+    };
+    // Pass 1 over the listed pairs [first, last): the pairs within range into `near`, their
+    // count returned. Out of line, with its own registers: inlined into the pass-2 code, GCC
+    // kept the kernel's pointers in stack slots, and with half of the code addresses that ASLR
+    // picks the loop then ran 1.5x slower (docs/engine-core.md, Code placement).
+    template <ForcePass P>
+    [[gnu::noinline]] static std::uint32_t sift(const Kernel& c, std::uint32_t first,
+                                                std::uint32_t last, double margin, SiftRow& row,
+                                                Near* near) noexcept {
+        std::uint32_t n = 0;
+        std::uint32_t i = row.i, row_end_k = row.end_k;
+        bool minimum_image = row.minimum_image;
+        for (std::uint32_t k = first; k < last; ++k) {
+            while (k == row_end_k) { // next non-empty row
+                row_end_k = c.offsets[++i + 1];
+                minimum_image = c.boundary.near_face(c.x[i], margin);
+            }
+            const std::uint32_t j = c.partners[k];
+            prefetch_partner(c, c.partners[std::min(k + prefetch_distance, c.last_pair)]);
+            // The history slots are read only for the pairs in range (pass 2): a sparse walk
+            // the hardware prefetcher misses once the list no longer fits the cache.
+            __builtin_prefetch(c.states + std::min(k + state_prefetch_distance, c.last_pair), 1);
+            Vec3 branch = c.x[i] - c.x[j];
+            if (minimum_image) // the same for the whole row: predicted
+                branch = c.boundary.minimum_image(branch);
+            // Row i's x, radius and type are re-read per pair (L1 hits): kept in locals
+            // across rows they cost registers, 2-5 % slower in five A/B pairs.
+            const double cut =
+                c.radius[i] + c.radius[j] + c.range_table[c.type[i] * c.types + c.type[j]];
+            const bool inside = branch.squaredNorm() < cut * cut;
+            near[n] = {k, i, branch};
+            n += inside;
+            if constexpr (P.commit) {
+                if (c.active[k] & !inside) { // left interaction range: drop the history
+                    c.active[k] = 0;
+                    c.states[k] = state{};
+                }
+            }
+        }
+        row = {i, row_end_k, minimum_image};
+        return n;
+    }
+
     // The rows [row_begin, row_end), in chunks of sift_chunk listed pairs, each in two passes.
     // Pass 1 finds the pairs within range without a branch on the outcome: whether a listed
     // partner touches is a coin toss the predictor loses, and a mispredicted branch there would
@@ -790,37 +841,12 @@ private:
                                         StepEnergy& energy, Worst& worst, Observer& observer) {
         const double margin = image_margin();
         const std::uint32_t pairs_end = c.offsets[row_end];
-        std::uint32_t i = static_cast<std::uint32_t>(row_begin);
-        std::uint32_t row_end_k = c.offsets[i + 1];
-        bool minimum_image = c.boundary.near_face(c.x[i], margin);
+        const auto i = static_cast<std::uint32_t>(row_begin);
+        SiftRow row{i, c.offsets[i + 1], c.boundary.near_face(c.x[i], margin)};
         std::array<Near, sift_chunk> near;
         for (std::uint32_t first = c.offsets[row_begin]; first < pairs_end; first += sift_chunk) {
             const std::uint32_t last = std::min(first + sift_chunk, pairs_end);
-            std::uint32_t n = 0;
-            for (std::uint32_t k = first; k < last; ++k) {
-                while (k == row_end_k) { // next non-empty row
-                    row_end_k = c.offsets[++i + 1];
-                    minimum_image = c.boundary.near_face(c.x[i], margin);
-                }
-                const std::uint32_t j = c.partners[k];
-                prefetch_partner(c, c.partners[std::min(k + prefetch_distance, c.last_pair)]);
-                Vec3 branch = c.x[i] - c.x[j];
-                if (minimum_image) // the same for the whole row: predicted
-                    branch = c.boundary.minimum_image(branch);
-                // Row i's x, radius and type are re-read per pair (L1 hits): kept in locals
-                // across rows they cost registers, 2-5 % slower in five A/B pairs.
-                const double cut =
-                    c.radius[i] + c.radius[j] + c.range_table[c.type[i] * c.types + c.type[j]];
-                const bool inside = branch.squaredNorm() < cut * cut;
-                near[n] = {k, i, branch};
-                n += inside;
-                if constexpr (P.commit) {
-                    if (c.active[k] & !inside) { // left interaction range: drop the history
-                        c.active[k] = 0;
-                        c.states[k] = state{};
-                    }
-                }
-            }
+            const std::uint32_t n = sift<P>(c, first, last, margin, row, near.data());
             if constexpr (Model::lane_parallel) {
                 for (std::uint32_t m = 0; m < n; m += lanes::width)
                     lane_group<P>(c, near.data() + m, std::min<std::uint32_t>(lanes::width, n - m),
