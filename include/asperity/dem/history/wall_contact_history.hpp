@@ -55,11 +55,14 @@ public:
             return State{};
         }
 
+        /// A reader of no contacts.
+        Reader() noexcept = default;
+
     private:
         friend class WallContactHistory;
         Reader(const Entry* at, const Entry* end) noexcept : at_(at), end_(end) {}
-        const Entry* at_;
-        const Entry* end_;
+        const Entry* at_ = nullptr;
+        const Entry* end_ = nullptr;
     };
 
     /// A Reader of wall `wall`'s contacts from particle index `first` on.

@@ -93,8 +93,8 @@ public:
     }
 
     /// One time step with an observer, whose optional members are called:
-    ///  - on_contact(const ContactRecord<result>&): every interacting contact (pairs, then
-    ///    analytic walls). With threads > 1 the blocks of an observed step run one after the
+    ///  - on_contact(const ContactRecord<result>&): every interacting contact (pairs, and each
+    ///    particle's analytic-wall contacts once the rows below it are done). With threads > 1 the blocks of an observed step run one after the
     ///    other on the calling thread, so results stay bit-identical to unobserved steps.
     ///  - add_forces(ParticleStore&, double time): after the contact forces, before the
     ///    velocities are advanced: extra body forces (drag while settling, fields).
@@ -272,11 +272,10 @@ private:
         StepEnergy energy;
         Worst worst;
     };
-    struct WallCommit {
-        WallContactKey key;
+    struct WallCommit { // an active wall contact's new state; the particle's id is looked up
+        std::uint32_t wall, key; // at the merge (its array is cold during the sweep)
         Index index;
         state next;
-        bool active;
     };
     struct WallPart { // one particle range of the analytic-wall pass
         std::vector<WallCommit> commits;
@@ -284,6 +283,22 @@ private:
         StepEnergy energy;
         Worst worst;
     };
+    // Where one part's pass over one analytic wall stands (WallSweep).
+    struct WallCursor {
+        const Index* next = nullptr; // the candidates still to visit, if the wall keeps a list
+        const Index* end = nullptr;
+        Index scan = 0; // else every particle from here on
+        bool listed = false;
+        typename WallContactHistory<state>::Reader history;
+    };
+    // One force block's pass over the analytic walls for its particles, [.., end), advanced by
+    // the block's pair sweep (sift_block) so that a particle meets the walls right after its row.
+    struct WallSweep {
+        std::array<WallCursor, wall_count> walls;
+        Index end = 0;
+        Index due = 0; // no cursor has a particle left below this
+    };
+    static constexpr bool has_surface_walls = (SurfaceWall<Walls> || ...);
     // The free particles near one BoundedApproachWall (wall_candidates), ascending.
     struct WallCandidates {
         std::vector<Index> near;
@@ -619,6 +634,7 @@ private:
             o.on_contact(r);
         };
         const std::size_t nb = blocks_.size();
+        prepare_surface_walls();
         if (nb == 1 || observed || !detail::has_openmp) {
             reset_forces(0, n);
             for (std::size_t b = 0; b < nb; ++b)
@@ -648,7 +664,7 @@ private:
             if (block.worst.ratio > worst_.ratio)
                 worst_ = block.worst;
         }
-        surface_walls<P>(observer);
+        merge_surface_walls<P>();
         measure_particle_walls();
         if constexpr (P.commit) {
             if (worst_.ratio > config_.max_overlap_fraction)
@@ -751,7 +767,10 @@ private:
                             boundary_};
         StepEnergy energy;
         Worst worst;
-        sift_block<P>(kernel, block.row_begin, block.row_end, energy, worst, observer);
+        WallPart& walls = wall_parts_[b];
+        WallSweep sweep = start_wall_sweep<P>(b, walls, observer);
+        sift_block<P>(kernel, block.row_begin, block.row_end, energy, worst, sweep, walls,
+                      observer);
         block.energy = energy;
         block.worst = worst;
     }
@@ -838,7 +857,8 @@ private:
     // across row ends, with no unpredictable branch between one contact and the next.
     template <ForcePass P, class Observer>
     ASPERITY_HOT_INLINE void sift_block(const Kernel& c, std::size_t row_begin, std::size_t row_end,
-                                        StepEnergy& energy, Worst& worst, Observer& observer) {
+                                        StepEnergy& energy, Worst& worst, WallSweep& sweep,
+                                        WallPart& walls, Observer& observer) {
         const double margin = image_margin();
         const std::uint32_t pairs_end = c.offsets[row_end];
         const auto i = static_cast<std::uint32_t>(row_begin);
@@ -855,7 +875,10 @@ private:
                 for (std::uint32_t m = 0; m < n; ++m)
                     pair<P>(c, near[m], energy, worst, observer);
             }
+            if (row.i > sweep.due) // the rows below row.i are done
+                advance_walls<P>(sweep, row.i, walls, observer);
         }
+        advance_walls<P>(sweep, sweep.end, walls, observer);
     }
 
     // Up to lanes::width pairs found by sift_block, evaluated side by side (core/lanes.hpp)
@@ -1001,35 +1024,144 @@ private:
                                                       particles_.id(j), -1, g, r});
     }
 
-    // Analytic walls. The particles are split into the force blocks' parts (parts(), as the
-    // integrator splits them, so each particle's data stays on the core that moves it); each
-    // part sums its own wall loads, energies and worst overlap and queues its history commits,
-    // and the parts are merged in order: the result depends on the partition only, not on the
-    // schedule, and an observed step (parts run one after the other) matches an unobserved
-    // one. A committing step then drops the wall contacts it did not see: a wall reports only
-    // the points within reach, so a contact that left it is never reported inactive.
-    template <ForcePass P, class Observer>
-    void surface_walls(Observer& observer) {
-        constexpr bool any = (SurfaceWall<Walls> || ...);
-        if constexpr (any) {
-            constexpr bool observed = requires(Observer & o, const ContactRecord<result>& r) {
-                o.on_contact(r);
-            };
+    // Analytic walls. Each force block meets the walls for its own particles (its rows, the
+    // last block to the end of the store: the integrator's parts), a particle right after the
+    // rows up to it have been swept, while its data are still in cache — a pass of its own
+    // after the pair sweep found them back in memory (8 % of the step at 275 400). Each block
+    // sums its own wall loads, energies and worst overlap and queues its history commits, and
+    // the blocks are merged in order: the result depends on the partition only, not on the
+    // schedule, and an observed step (blocks one after the other) matches an unobserved one. A
+    // committing step then drops the wall contacts it did not see: a wall reports only the
+    // points within reach, so a contact that left it is never reported inactive.
+    void prepare_surface_walls() {
+        wall_parts_.resize(blocks_.size());
+        if constexpr (has_surface_walls) {
             refresh_wall_candidates();
             wall_history_.follow(particles_);
-            wall_parts_.resize(parts_.size() - 1);
-            detail::for_each_part(
-                parts_, particles_.owned_count(),
-                [&](std::size_t part, std::size_t begin, std::size_t end) {
-                    WallPart& w = wall_parts_[part];
-                    w.commits.clear(); // keeps its capacity
-                    w.loads = {};
-                    w.energy = {};
-                    w.worst = {};
-                    surface_wall_range<P>(begin, end, w, observer);
-                },
-                !observed);
-            // (particle walls' entries are measured afterwards: measure_particle_walls)
+        }
+    }
+
+    template <ForcePass P, class Observer>
+    WallSweep start_wall_sweep(std::size_t b, WallPart& part, Observer& observer) {
+        part.commits.clear(); // keeps its capacity
+        part.loads = {};
+        part.energy = {};
+        part.worst = {};
+        const std::size_t n = particles_.owned_count();
+        const std::size_t end = b + 1 == blocks_.size() ? n : std::min(blocks_[b].row_end, n);
+        const auto begin = static_cast<Index>(std::min(blocks_[b].row_begin, end));
+        WallSweep sweep;
+        sweep.end = static_cast<Index>(end);
+        for (std::size_t k = 0; k < wall_count; ++k) {
+            WallCursor& cursor = sweep.walls[k];
+            cursor.history = wall_history_.reader(static_cast<std::uint32_t>(k), begin);
+            cursor.scan = begin;
+            const WallCandidates& c = wall_candidates_[k];
+            cursor.listed = c.valid;
+            if (c.valid) {
+                cursor.next = c.near.data() + (std::lower_bound(c.near.begin(), c.near.end(), begin) -
+                                               c.near.begin());
+                cursor.end = c.near.data() + c.near.size();
+            }
+        }
+        advance_walls<P>(sweep, begin, part, observer); // visits nothing: sets `due`
+        return sweep;
+    }
+
+    // The wall contacts of the sweep's particles below `upto` not yet visited. Out of line:
+    // called about once per 20 rows, it keeps the wall law out of the pair loop's registers.
+    template <ForcePass P, class Observer>
+    [[gnu::noinline]] void advance_walls(WallSweep& sweep, Index upto, WallPart& part,
+                                         Observer& observer) {
+        upto = std::min(upto, sweep.end);
+        Index due = std::numeric_limits<Index>::max();
+        std::int32_t k = 0;
+        std::apply(
+            [&](const auto&... walls) {
+                (
+                    [&](const auto& wall) {
+                        if constexpr (SurfaceWall<std::decay_t<decltype(wall)>>) {
+                            WallCursor& c = sweep.walls[static_cast<std::size_t>(k)];
+                            if (c.listed) {
+                                for (; c.next != c.end && *c.next < upto; ++c.next) {
+                                    prefetch_wall_particle(
+                                        c.end - c.next > wall_prefetch_distance
+                                            ? c.next[wall_prefetch_distance]
+                                            : *c.next);
+                                    visit_wall<P>(wall, k, *c.next, c.history, part, observer);
+                                }
+                                if (c.next != c.end && *c.next < sweep.end)
+                                    due = std::min(due, *c.next);
+                            } else {
+                                for (; c.scan < upto; ++c.scan) {
+                                    prefetch_wall_particle(c.scan + wall_prefetch_distance);
+                                    visit_wall<P>(wall, k, c.scan, c.history, part, observer);
+                                }
+                                if (c.scan < sweep.end)
+                                    due = std::min(due, c.scan);
+                            }
+                        }
+                        ++k;
+                    }(walls),
+                    ...);
+            },
+            walls_);
+        sweep.due = due;
+    }
+
+    // The arrays a wall contact reads that the pair loop does not (so cold at 275 400), for a
+    // particle this many visits ahead.
+    static constexpr std::ptrdiff_t wall_prefetch_distance = 8;
+    void prefetch_wall_particle(std::size_t i) const noexcept {
+        if (i < particles_.owned_count()) {
+            __builtin_prefetch(particles_.masses().data() + i);
+            __builtin_prefetch(particles_.motions().data() + i);
+        }
+    }
+
+    // Particle i against analytic wall k: forces into the store, everything shared into `part`.
+    template <ForcePass P, class W, class Observer>
+    void visit_wall(const W& wall, std::int32_t k, Index i,
+                    typename WallContactHistory<state>::Reader& history, WallPart& part,
+                    Observer& observer) {
+        if (!particles_.is_free(i))
+            return;
+        WallLoad& load = part.loads[static_cast<std::size_t>(k)];
+        const std::uint32_t t_w = wall.type();
+        const double r_i = particles_.radius(i);
+        const std::uint32_t t_i = particles_.type(i);
+        const Vec3& x_i = particles_.position(i);
+        wall.for_each_contact(x_i, r_i + cutoff_.range(t_i, t_w), [&](const WallContactPoint& c) {
+            const BodyState body{x_i, particles_.velocity(i), particles_.angular_velocity(i), r_i,
+                                 particles_.mass(i)};
+            const ContactGeometry g =
+                sphere_wall(body, c.point, c.velocity, c.angular_velocity, config_.time_step);
+            const result r = Model::evaluate(params_(t_i, t_w), g, history.get(i, c.key));
+            if (!r.active)
+                return;
+            if constexpr (P.commit)
+                part.commits.push_back({static_cast<std::uint32_t>(k), c.key, i, r.state});
+            particles_.force(i) += r.force_i;
+            particles_.torque(i) += r.torque_i;
+            load.force -= r.force_i;
+            load.torque += (c.point - wall.torque_centre()).cross(-r.force_i) + r.torque_j;
+            part.energy.elastic += r.elastic_energy;
+            part.energy.damping_power += r.damping_power;
+            part.energy.friction_dissipated += r.friction_dissipated;
+            const double ratio = g.overlap / r_i;
+            if (ratio > part.worst.ratio)
+                part.worst = {ratio, i, i, k};
+            if constexpr (observes_contacts<Observer>)
+                observer.on_contact(
+                    ContactRecord<result>{particles_.id(i), ParticleStore::invalid_id, k, g, r});
+        });
+    }
+
+    // After the blocks: the blocks' wall loads, energies, worst overlaps and history commits,
+    // in block order (particle walls' entries are measured afterwards: measure_particle_walls).
+    template <ForcePass P>
+    void merge_surface_walls() {
+        if constexpr (has_surface_walls) {
             wall_loads_ = {};
             for (const WallPart& w : wall_parts_) {
                 for (std::size_t k = 0; k < wall_count; ++k) {
@@ -1041,85 +1173,11 @@ private:
                     worst_ = w.worst;
                 if constexpr (P.commit)
                     for (const WallCommit& c : w.commits)
-                        wall_history_.commit(c.key, c.index, c.next, c.active);
+                        wall_history_.commit({particles_.id(c.index), c.wall, c.key}, c.index,
+                                             c.next, true);
             }
             if constexpr (P.commit)
                 wall_history_.finish_step();
-        }
-    }
-
-    // The analytic walls against the free particles [begin, end): forces into the store (each
-    // particle only here), everything shared into `part`.
-    template <ForcePass P, class Observer>
-    void surface_wall_range(std::size_t begin, std::size_t end, WallPart& part,
-                            Observer& observer) {
-        std::int32_t k = 0;
-        std::apply(
-            [&](const auto&... walls) {
-                (
-                    [&](const auto& wall) {
-                        if constexpr (SurfaceWall<std::decay_t<decltype(wall)>>)
-                            surface_wall<P>(wall, k, begin, end, part, observer);
-                        ++k;
-                    }(walls),
-                    ...);
-            },
-            walls_);
-    }
-
-    template <ForcePass P, class W, class Observer>
-    void surface_wall(const W& wall, std::int32_t k, std::size_t begin, std::size_t end,
-                      WallPart& part, Observer& observer) {
-        WallLoad& load = part.loads[static_cast<std::size_t>(k)];
-        const Vec3 centre = wall.torque_centre();
-        const std::uint32_t t_w = wall.type();
-        const double dt = config_.time_step;
-        auto history =
-            wall_history_.reader(static_cast<std::uint32_t>(k), static_cast<Index>(begin));
-        const auto visit = [&](Index i) {
-            if (!particles_.is_free(i))
-                return;
-            const double r_i = particles_.radius(i);
-            const std::uint32_t t_i = particles_.type(i);
-            const Vec3& x_i = particles_.position(i);
-            wall.for_each_contact(
-                x_i, r_i + cutoff_.range(t_i, t_w), [&](const WallContactPoint& c) {
-                    const WallContactKey key{particles_.id(i), static_cast<std::uint32_t>(k),
-                                             c.key};
-                    const BodyState body{x_i, particles_.velocity(i),
-                                         particles_.angular_velocity(i), r_i, particles_.mass(i)};
-                    const ContactGeometry g =
-                        sphere_wall(body, c.point, c.velocity, c.angular_velocity, dt);
-                    const result r = Model::evaluate(params_(t_i, t_w), g, history.get(i, c.key));
-                    if constexpr (P.commit)
-                        part.commits.push_back({key, i, r.state, r.active});
-                    if (!r.active)
-                        return;
-                    particles_.force(i) += r.force_i;
-                    particles_.torque(i) += r.torque_i;
-                    load.force -= r.force_i;
-                    load.torque += (c.point - centre).cross(-r.force_i) + r.torque_j;
-                    part.energy.elastic += r.elastic_energy;
-                    part.energy.damping_power += r.damping_power;
-                    part.energy.friction_dissipated += r.friction_dissipated;
-                    const double ratio = g.overlap / r_i;
-                    if (ratio > part.worst.ratio)
-                        part.worst = {ratio, i, i, k};
-                    if constexpr (requires {
-                                      observer.on_contact(std::declval<ContactRecord<result>>());
-                                  })
-                        observer.on_contact(ContactRecord<result>{
-                            particles_.id(i), ParticleStore::invalid_id, k, g, r});
-                });
-        };
-        const WallCandidates& c = wall_candidates_[static_cast<std::size_t>(k)];
-        if (c.valid) {
-            const auto first = std::lower_bound(c.near.begin(), c.near.end(), begin);
-            for (auto it = first; it != c.near.end() && *it < end; ++it)
-                visit(*it);
-        } else {
-            for (auto i = static_cast<Index>(begin); i < end; ++i)
-                visit(i);
         }
     }
 
