@@ -33,14 +33,14 @@ ParticleStore spheres_in_a_row(int count) {
 }
 } // namespace
 
-TEST_CASE("a committing step keeps exactly what it committed as active") {
+TEST_CASE("a committing step keeps exactly what it committed") {
     WallContactHistory<S> h;
-    const WallContactKey a{7, 0, 0}, b{7, 1, 0}, c{7, 0, 3}, d{8, 0, 0};
+    const WallContactKey a{7, 0, 0}, b{7, 1, 0}, c{7, 0, 3};
     CHECK(h.reader(0, 0).get(3, 0).s == 0.0); // a new contact starts from the default state
-    h.commit(a, 3, {1.5}, true);
-    h.commit(c, 3, {3.5}, true);
-    h.commit(d, 5, {4.5}, false); // released
-    h.commit(b, 3, {2.5}, true);
+    h.commit(a, 3, {1.5});
+    h.commit(c, 3, {3.5});
+    // d (particle 5) was released: not committed
+    h.commit(b, 3, {2.5});
     CHECK(h.size() == 0); // nothing changes before the step ends
     h.finish_step();
     CHECK(h.size() == 3);
@@ -51,7 +51,7 @@ TEST_CASE("a committing step keeps exactly what it committed as active") {
     CHECK(h.reader(1, 0).get(3, 0).s == 2.5);
     CHECK(h.reader(2, 0).get(3, 0).s == 0.0); // a wall with no contacts
 
-    h.commit(a, 3, {1.7}, true); // b's and c's points left the walls' reach: not reported
+    h.commit(a, 3, {1.7}); // b's and c's points left the walls' reach: not reported
     h.finish_step();
     CHECK(h.size() == 1);
     CHECK(h.reader(0, 0).get(3, 0).s == 1.7);
@@ -64,7 +64,7 @@ TEST_CASE("a committing step keeps exactly what it committed as active") {
 TEST_CASE("a reader walks forward from its first index") {
     WallContactHistory<S> h;
     for (const ParticleStore::Index i : {1u, 4u, 9u})
-        h.commit({i, 0, 0}, i, {double(i)}, true);
+        h.commit({i, 0, 0}, i, {double(i)});
     h.finish_step();
     auto all = h.reader(0, 0);
     CHECK(all.get(0, 0).s == 0.0);
@@ -82,7 +82,7 @@ TEST_CASE("after a re-sort or a removal the entries follow their particles by id
     WallContactHistory<S> h;
     h.follow(p);
     for (ParticleStore::Index i = 0; i < 4; ++i)
-        h.commit({p.id(i), 0, 0}, i, {10.0 + double(p.id(i))}, true);
+        h.commit({p.id(i), 0, 0}, i, {10.0 + double(p.id(i))});
     h.finish_step();
     const std::vector<ParticleStore::Index> reversed{3, 2, 1, 0};
     p.reorder(reversed);

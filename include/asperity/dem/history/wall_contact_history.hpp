@@ -75,12 +75,10 @@ public:
         return {e.data() + (at - e.begin()), e.data() + e.size()};
     }
 
-    /// Records the state a committing step evaluated for particle index `i` (kept when
-    /// `active`). Within one wall, calls must come in ascending index; the stored history
-    /// changes only at finish_step().
-    void commit(const WallContactKey& k, Index i, const State& s, bool active) {
-        if (!active)
-            return;
+    /// Records the state a committing step evaluated for the active contact `k` of particle
+    /// index `i` (what is not committed is gone after the step). Within one wall, calls must
+    /// come in ascending index; the stored history changes only at finish_step().
+    void commit(const WallContactKey& k, Index i, const State& s) {
         if (k.wall >= next_.size())
             next_.resize(k.wall + 1);
         next_[k.wall].push_back({k, i, s});

@@ -94,8 +94,9 @@ public:
 
     /// One time step with an observer, whose optional members are called:
     ///  - on_contact(const ContactRecord<result>&): every interacting contact (pairs, and each
-    ///    particle's analytic-wall contacts once the rows below it are done). With threads > 1 the blocks of an observed step run one after the
-    ///    other on the calling thread, so results stay bit-identical to unobserved steps.
+    ///    particle's analytic-wall contacts once the rows below it are done). With threads > 1
+    ///    the blocks of an observed step run one after the other on the calling thread, so
+    ///    results stay bit-identical to unobserved steps.
     ///  - add_forces(ParticleStore&, double time): after the contact forces, before the
     ///    velocities are advanced: extra body forces (drag while settling, fields).
     template <class Observer>
@@ -782,7 +783,7 @@ private:
     // gain nothing (docs/engine-core.md, Performance).
     static constexpr std::uint32_t prefetch_distance = 8;
     // History slots are requested this many listed pairs ahead (~1.5 kB): 64 and 192 gained
-    // +6 and +7 % at 275 400 (three interleaved rounds), nothing measurable at 3 400.
+    // +4.5 and +3.7 % at 275 400 (best of four interleaved runs), nothing measurable at 3 400.
     static constexpr std::uint32_t state_prefetch_distance = 64;
     // Listed pairs sifted at a time by sift_block: ~60 in range, i.e. ~8 lane groups per chunk
     // with one short group (128 beat 64 in two A/B pairs with lanes, +3 and +8 % at 30 600).
@@ -1059,8 +1060,9 @@ private:
             const WallCandidates& c = wall_candidates_[k];
             cursor.listed = c.valid;
             if (c.valid) {
-                cursor.next = c.near.data() + (std::lower_bound(c.near.begin(), c.near.end(), begin) -
-                                               c.near.begin());
+                cursor.next =
+                    c.near.data() +
+                    (std::lower_bound(c.near.begin(), c.near.end(), begin) - c.near.begin());
                 cursor.end = c.near.data() + c.near.size();
             }
         }
@@ -1084,10 +1086,9 @@ private:
                             WallCursor& c = sweep.walls[static_cast<std::size_t>(k)];
                             if (c.listed) {
                                 for (; c.next != c.end && *c.next < upto; ++c.next) {
-                                    prefetch_wall_particle(
-                                        c.end - c.next > wall_prefetch_distance
-                                            ? c.next[wall_prefetch_distance]
-                                            : *c.next);
+                                    prefetch_wall_particle(c.end - c.next > wall_prefetch_distance
+                                                               ? c.next[wall_prefetch_distance]
+                                                               : *c.next);
                                     visit_wall<P>(wall, k, *c.next, c.history, part, observer);
                                 }
                                 if (c.next != c.end && *c.next < sweep.end)
@@ -1131,6 +1132,7 @@ private:
         const double r_i = particles_.radius(i);
         const std::uint32_t t_i = particles_.type(i);
         const Vec3& x_i = particles_.position(i);
+        const Vec3 centre = wall.torque_centre();
         wall.for_each_contact(x_i, r_i + cutoff_.range(t_i, t_w), [&](const WallContactPoint& c) {
             const BodyState body{x_i, particles_.velocity(i), particles_.angular_velocity(i), r_i,
                                  particles_.mass(i)};
@@ -1144,7 +1146,7 @@ private:
             particles_.force(i) += r.force_i;
             particles_.torque(i) += r.torque_i;
             load.force -= r.force_i;
-            load.torque += (c.point - wall.torque_centre()).cross(-r.force_i) + r.torque_j;
+            load.torque += (c.point - centre).cross(-r.force_i) + r.torque_j;
             part.energy.elastic += r.elastic_energy;
             part.energy.damping_power += r.damping_power;
             part.energy.friction_dissipated += r.friction_dissipated;
@@ -1174,7 +1176,7 @@ private:
                 if constexpr (P.commit)
                     for (const WallCommit& c : w.commits)
                         wall_history_.commit({particles_.id(c.index), c.wall, c.key}, c.index,
-                                             c.next, true);
+                                             c.next);
             }
             if constexpr (P.commit)
                 wall_history_.finish_step();
