@@ -5,6 +5,12 @@ add_library(asperity_dev_flags INTERFACE)
 target_compile_options(asperity_dev_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow -fno-math-errno
   $<$<BOOL:${ASPERITY_WARNINGS_AS_ERRORS}>:-Werror>
   $<$<BOOL:${ASPERITY_NATIVE}>:-march=native>)
+# GCC 12's own AVX-512 header trips -Wmaybe-uninitialized on the self-initialised vector of
+# _mm512_undefined_pd() behind every masked intrinsic (GCC bug 105593, fixed in GCC 13): with
+# warnings as errors, a -march=native build of the engine would not compile.
+if(ASPERITY_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(asperity_dev_flags INTERFACE -Wno-maybe-uninitialized)
+endif()
 if(ASPERITY_SANITIZE)
   target_compile_options(asperity_dev_flags INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

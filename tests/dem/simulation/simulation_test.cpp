@@ -193,6 +193,30 @@ TEST_CASE("a fixed thread count is bit-for-bit reproducible; counts differ by ro
     CHECK(worst < 1e-15);
 }
 
+TEST_CASE("more threads than rows: the empty force blocks add nothing") {
+    // Two spheres meeting head-on above the plane: with 4 threads, blocks 2 and 3 hold no rows
+    // and begin at the end of the store (they must not read past it).
+    ParticleStore p;
+    p.add({.radius = 0.6e-3, .density = 7900.0, .position = Vec3(3e-3, 4e-3, 2e-3),
+           .velocity = Vec3(0.5, 0, 0)});
+    p.add({.radius = 0.6e-3, .density = 7900.0, .position = Vec3(4.3e-3, 4e-3, 2e-3),
+           .velocity = Vec3(-0.5, 0, 0)});
+    const auto make = [&](std::size_t threads) {
+        return GasSimulation<VerletList>(
+            p, TypePairTable<SteelModel::params>::uniform(test::steel_params()),
+            config(5e-8, threads), box, VerletList(0.05e-3),
+            PlaneWall(Vec3::Zero(), Vec3::UnitZ(), 0));
+    };
+    auto four = make(4), one = make(1);
+    for (int s = 0; s < 4000; ++s) {
+        four.step();
+        one.step();
+    }
+    REQUIRE(one.particles().velocity(0).x() < 0.0); // they collided and bounced back
+    for (ParticleStore::Index i = 0; i < 2; ++i)
+        CHECK((four.particles().position(i) - one.particles().position(i)).norm() < 1e-15);
+}
+
 TEST_CASE("contact history survives neighbour rebuilds and re-sorting") {
     // Sliding spheres under friction: the history spring carries the tangential force, so a
     // lost history would change the trajectory by far more than round-off.

@@ -863,7 +863,9 @@ private:
         const double margin = image_margin();
         const std::uint32_t pairs_end = c.offsets[row_end];
         const auto i = static_cast<std::uint32_t>(row_begin);
-        SiftRow row{i, c.offsets[i + 1], c.boundary.near_face(c.x[i], margin)};
+        // An empty block (more threads than rows) may begin at the end of the store.
+        SiftRow row{i, row_begin < row_end ? c.offsets[i + 1] : pairs_end,
+                    row_begin < row_end && c.boundary.near_face(c.x[i], margin)};
         std::array<Near, sift_chunk> near;
         for (std::uint32_t first = c.offsets[row_begin]; first < pairs_end; first += sift_chunk) {
             const std::uint32_t last = std::min(first + sift_chunk, pairs_end);
