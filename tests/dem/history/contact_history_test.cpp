@@ -5,6 +5,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <vector>
 
 using namespace asperity;
@@ -12,7 +13,8 @@ using namespace asperity::dem;
 
 namespace {
 struct Spring {
-    double s = 0.0; // stands for a law's history field
+    double s = 0.0; // stands for a law's vector history field: negated when i and j swap
+    [[nodiscard]] Spring swapped() const noexcept { return {-s}; }
 };
 
 ParticleStore chain(int n) {
@@ -66,6 +68,15 @@ TEST_CASE("history follows the id pair through re-sorting and rebuilding") {
     CHECK(found);
     state_of(h, pairs.pairs(), p, 0, 1, found);
     CHECK_FALSE(found);
+    // The re-sort put id 3 before id 2, so pair (2, 3) now sits in the row of id 3 (the list
+    // keeps a pair in the row of its smaller index): its slot holds the state seen from id 3.
+    const HalfPairList& list = pairs.pairs();
+    const ParticleStore::Index row = p.index_of_unchecked(3), partner = p.index_of_unchecked(2);
+    REQUIRE(row < partner);
+    const auto slot = std::lower_bound(list.partners.begin() + list.offsets[row],
+                                       list.partners.begin() + list.offsets[row + 1], partner);
+    REQUIRE(*slot == partner);
+    CHECK(h.states()[static_cast<std::size_t>(slot - list.partners.begin())].s == -23.0);
 }
 
 TEST_CASE("a pair no longer listed loses its history") {

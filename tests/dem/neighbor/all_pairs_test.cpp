@@ -10,7 +10,7 @@ using namespace asperity::dem;
 
 static_assert(NeighbourStructure<AllPairs>);
 
-TEST_CASE("AllPairs lists exactly the pairs within the cut-off, once, in the smaller id's row") {
+TEST_CASE("AllPairs lists exactly the pairs within the cut-off, once, in the smaller index's row") {
     const Periodic<Axis::x, Axis::y> box(Vec3(0, 0, 0), Vec3(6, 6, 6));
     ParticleStore p = test::random_spheres(200, 0.3, 0.6, box.lo(), box.hi(), box, 0.05, 0.0, 7);
     p.reorder(layer_order(p, 1.0, 2)); // indices no longer follow ids

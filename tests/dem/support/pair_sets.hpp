@@ -3,6 +3,7 @@
 // skin, found by brute force with its own nearest-image search (all 27 images), as id pairs.
 #include "asperity/dem/engine.hpp"
 
+#include <algorithm>
 #include <set>
 #include <utility>
 
@@ -33,19 +34,19 @@ IdPairs brute_force_pairs(const dem::ParticleStore& p, const B& box, double rang
     return out;
 }
 
-/// The list's pairs as id pairs; also checks the list's invariants (row = smaller id,
-/// ascending partners, no duplicates) and counts violations.
+/// The list's pairs as id pairs (smaller id first); also checks the list's invariants (row =
+/// smaller index, ascending partners, no duplicates) and counts violations.
 inline IdPairs listed_pairs(const dem::HalfPairList& list, const dem::ParticleStore& p,
                             int& violations) {
     IdPairs out;
     for (std::size_t i = 0; i < list.rows(); ++i) {
         const auto row = list.row(i);
         for (std::size_t k = 0; k < row.size(); ++k) {
-            const auto id_i = p.id(static_cast<dem::ParticleStore::Index>(i));
-            const auto id_j = p.id(row[k]);
-            if (id_i >= id_j || (k > 0 && row[k - 1] >= row[k]))
+            if (row[k] <= i || (k > 0 && row[k - 1] >= row[k]))
                 ++violations;
-            if (!out.insert({id_i, id_j}).second)
+            if (!out.insert(
+                        std::minmax(p.id(static_cast<dem::ParticleStore::Index>(i)), p.id(row[k])))
+                     .second)
                 ++violations;
         }
     }

@@ -9,6 +9,7 @@
 #include "asperity/dem/contact/concepts.hpp"
 #include "asperity/dem/contact/damping/no_damping.hpp"
 #include "asperity/dem/contact/rolling/no_rolling_resistance.hpp"
+#include "asperity/dem/contact/swapped_state.hpp"
 #include "asperity/dem/contact/tangential/frictionless.hpp"
 
 #include <algorithm>
@@ -49,6 +50,12 @@ struct Contact {
         [[no_unique_address]] typename Tangential::state tangential{};
         [[no_unique_address]] typename Adhesion::state adhesion{};
         [[no_unique_address]] typename Rolling::state rolling{};
+        /// The state seen from j (HalfPairList stores a pair in the row of its smaller index,
+        /// which a re-sort can change): each policy's own swap.
+        [[nodiscard]] state swapped() const noexcept {
+            return {dem::swapped(normal), dem::swapped(tangential), dem::swapped(adhesion),
+                    dem::swapped(rolling)};
+        }
     };
     using result = ContactResult<state>;
 

@@ -14,11 +14,12 @@
 //  - dropped: when the model reports the pair inactive (out of interaction range) the slot is
 //    reset to the default state; a removed particle's contacts are not re-attached.
 //
-// Orientation: i is always the particle with the smaller id (HalfPairList stores a pair in the
-// row of the smaller id), so history never needs flipping across rebuilds and re-sorting.
-// Field meaning follows the laws' docs: the tangential displacement s (1.13) is that of i's
-// surface relative to j's, so swapping i and j would negate vector fields and keep scalar ones
-// (peeling flag, loading branch, maximum overlap).
+// Orientation: a slot's i is the row particle (HalfPairList: the smaller index). Keyed entries
+// (detach, for_each_active, restore, checkpoints) have i = the smaller id, so they do not depend
+// on the store's order; where the two differ the state is swapped (State::swapped(), e.g. the
+// tangential displacement s (1.13), i's surface relative to j's, negated; scalar fields such as
+// the peeling flag and the loading branch kept: each law documents its fields).
+#include "asperity/dem/contact/swapped_state.hpp"
 #include "asperity/dem/neighbor/half_pair_list.hpp"
 #include "asperity/dem/particles/particle_store.hpp"
 
@@ -33,9 +34,12 @@ template <class State>
 class ContactHistory {
     static_assert(std::is_trivially_copyable_v<State>,
                   "asperity: contact history must be trivially copyable");
+    static_assert(SwappableState<State>,
+                  "asperity: contact history must say how it changes when i and j swap: "
+                  "`State swapped() const`");
 
 public:
-    /// A pair's history keyed by the particle ids (i = the smaller id).
+    /// A pair's history keyed by the particle ids (i = the smaller id; state oriented so).
     struct KeyedEntry {
         ParticleStore::Id id_i;
         ParticleStore::Id id_j;
@@ -61,8 +65,7 @@ public:
         for (std::size_t i = 0; i < list.rows(); ++i)
             for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k)
                 if (active_[k])
-                    kept_.push_back({p.id(static_cast<ParticleStore::Index>(i)),
-                                     p.id(list.partners[k]), states_[k]});
+                    kept_.push_back(keyed(p, i, list.partners[k], states_[k]));
     }
 
     /// Sizes the history for `list` (indices valid in `p` now) and re-installs the detached
@@ -75,16 +78,18 @@ public:
         for (const KeyedEntry& e : kept_) {
             const ParticleStore::Index i = p.index_of_unchecked(e.id_i);
             const ParticleStore::Index j = p.index_of_unchecked(e.id_j);
-            if (i == ParticleStore::invalid_index || j == ParticleStore::invalid_index ||
-                i >= list.rows())
+            if (i == ParticleStore::invalid_index || j == ParticleStore::invalid_index)
                 continue;
-            const auto begin = list.partners.begin() + list.offsets[i];
-            const auto end = list.partners.begin() + list.offsets[i + 1];
-            const auto at = std::lower_bound(begin, end, j);
-            if (at == end || *at != j)
+            const ParticleStore::Index row = std::min(i, j), partner = std::max(i, j);
+            if (row >= list.rows())
+                continue;
+            const auto begin = list.partners.begin() + list.offsets[row];
+            const auto end = list.partners.begin() + list.offsets[row + 1];
+            const auto at = std::lower_bound(begin, end, partner);
+            if (at == end || *at != partner)
                 continue;
             const auto k = static_cast<std::size_t>(at - list.partners.begin());
-            states_[k] = e.state;
+            states_[k] = row == i ? e.state : swapped(e.state);
             active_[k] = 1;
             ++restored;
         }
@@ -97,9 +102,10 @@ public:
     void for_each_active(const HalfPairList& list, const ParticleStore& p, F&& f) const {
         for (std::size_t i = 0; i < list.rows(); ++i)
             for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k)
-                if (active_[k])
-                    f(p.id(static_cast<ParticleStore::Index>(i)), p.id(list.partners[k]),
-                      states_[k]);
+                if (active_[k]) {
+                    const KeyedEntry e = keyed(p, i, list.partners[k], states_[k]);
+                    f(e.id_i, e.id_j, e.state);
+                }
     }
 
     /// Entries to install at the next attach (checkpoint restart: the history of a restored
@@ -113,6 +119,13 @@ public:
     }
 
 private:
+    // Slot (row, partner) as a keyed entry: i = the smaller id.
+    static KeyedEntry keyed(const ParticleStore& p, std::size_t row, std::uint32_t partner,
+                            const State& s) {
+        const ParticleStore::Id a = p.id(static_cast<ParticleStore::Index>(row));
+        const ParticleStore::Id b = p.id(partner);
+        return a < b ? KeyedEntry{a, b, s} : KeyedEntry{b, a, swapped(s)};
+    }
     std::vector<State> states_;
     std::vector<std::uint8_t> active_;
     std::vector<KeyedEntry> kept_;

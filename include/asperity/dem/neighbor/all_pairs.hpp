@@ -21,7 +21,7 @@ public:
             for (ParticleStore::Index j = i + 1; j < n; ++j)
                 if (detail::listed_pair(p, cutoff, 0.0, i, j,
                                         boundary.minimum_image(p.position(i) - p.position(j))))
-                    builder_.add(p, i, j);
+                    builder_.add(i, j);
         builder_.assemble(p.owned_count(), list_);
         ++builds_;
     }

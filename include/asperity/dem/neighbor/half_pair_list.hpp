@@ -1,9 +1,11 @@
 #pragma once
 // The list every neighbour structure produces: a half list (each interacting pair once) in
 // compressed-row (CSR) layout. Row i holds the partners j of particle i in ascending index
-// order; a pair is stored in the row of the particle with the SMALLER ID, so a pair keeps its
-// orientation (i = smaller id) across rebuilds and re-sorting and its history never flips.
-// Contact history is stored parallel to `partners` (ContactHistory).
+// order; a pair is stored in the row of the particle with the SMALLER INDEX, so every partner
+// lies ahead of its row in memory (the force loop's window of partners is half as wide as with
+// the row of the smaller id: 16 % faster at 275 400 particles, docs/engine-core.md). A re-sort
+// can swap a pair's orientation; its history is then swapped with it (ContactHistory).
+// Contact history is stored parallel to `partners`.
 #include <cstddef>
 #include <cstdint>
 #include <span>

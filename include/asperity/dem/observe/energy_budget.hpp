@@ -24,6 +24,7 @@
 #include "asperity/dem/particles/particle_store.hpp"
 #include "asperity/dem/simulation/contact_record.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <unordered_map>
 
@@ -111,8 +112,9 @@ public:
     [[nodiscard]] const EnergyTotals& totals() const noexcept { return totals_; }
 
 private:
-    // (id_i, id_j) for a pair; (id_i, wall, k) for the k-th contact of i with that wall this
-    // step (walls report a particle's contacts in a fixed order).
+    // (smaller id, larger id) for a pair (a re-sort may swap i and j); (id_i, wall, k) for the
+    // k-th contact of i with that wall this step (walls report a particle's contacts in a fixed
+    // order).
     struct Key {
         std::uint64_t a, b;
         friend bool operator==(const Key&, const Key&) = default;
@@ -130,7 +132,7 @@ private:
     template <class Record>
     Key key_of(const Record& c) {
         if (c.wall < 0)
-            return {c.id_i, c.id_j};
+            return {std::min(c.id_i, c.id_j), std::max(c.id_i, c.id_j)};
         if (c.id_i != last_wall_particle_ || c.wall != last_wall_) {
             last_wall_particle_ = c.id_i;
             last_wall_ = c.wall;

@@ -9,7 +9,7 @@ namespace asperity::dem {
 
 template <class Result>
 struct ContactRecord {
-    ParticleStore::Id id_i; ///< particle i (the smaller id of a pair)
+    ParticleStore::Id id_i; ///< particle i (of a pair: the one of smaller index, any id)
     ParticleStore::Id id_j; ///< particle j, or ParticleStore::invalid_id for an analytic wall
     std::int32_t wall;      ///< position of the analytic wall in the wall pack, -1 for a pair
     const ContactGeometry& geometry; ///< overlap, normal (j to i), velocities, arms

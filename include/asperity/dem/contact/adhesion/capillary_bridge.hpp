@@ -29,9 +29,11 @@ struct CapillaryBridge {
         double rupture_distance = 0.0;   ///< S_c = (1 + theta/2) V^{1/3} [m] (derived)
         double tension_per_radius = 0.0; ///< 2 pi gamma cos(theta) [N/m] (derived)
     };
-    /// bridged: a liquid bridge joins the pair (formed at contact, cleared at rupture).
+    /// bridged: a liquid bridge joins the pair (formed at contact, cleared at rupture;
+    /// swap-invariant).
     struct state {
         bool bridged = false;
+        [[nodiscard]] state swapped() const noexcept { return *this; }
     };
     static constexpr bool acts_in_contact = true;
 

@@ -24,9 +24,11 @@ struct Jkr {
         double work_of_adhesion = 0.0;         ///< w = 2 gamma [J/m^2]
         bool jump_in = false; ///< form the contact at alpha > -alpha_f instead of alpha > 0
     };
-    /// Whether the contact has formed (it persists into the tensile region alpha < 0).
+    /// Whether the contact has formed (it persists into the tensile region alpha < 0;
+    /// swap-invariant).
     struct state {
         bool in_contact = false;
+        [[nodiscard]] state swapped() const noexcept { return *this; }
     };
     static constexpr bool is_adhesive = true;
 

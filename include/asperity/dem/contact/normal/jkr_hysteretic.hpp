@@ -41,9 +41,10 @@ struct JkrHysteretic {
         SwitchRule rule = SwitchRule::pinned_radius;
         bool jump_in = false; ///< form at alpha > -alpha_f(Gamma_a) instead of alpha > 0
     };
-    /// Contact radius a [m] of the formed contact; 0 when not in contact.
+    /// Contact radius a [m] of the formed contact; 0 when not in contact (swap-invariant).
     struct state {
         double contact_radius = 0.0;
+        [[nodiscard]] state swapped() const noexcept { return *this; }
     };
     static constexpr bool is_adhesive = true;
 

@@ -4,6 +4,7 @@
 //   using Resistance = RollingAndTwisting<EpsdRolling, TwistingSpring>;
 #include "asperity/core/inline.hpp"
 #include "asperity/dem/contact/concepts.hpp"
+#include "asperity/dem/contact/swapped_state.hpp"
 
 namespace asperity::dem {
 
@@ -16,6 +17,9 @@ struct RollingAndTwisting {
     struct state {
         [[no_unique_address]] typename Rolling::state rolling{};
         [[no_unique_address]] typename Twisting::state twisting{};
+        [[nodiscard]] state swapped() const noexcept {
+            return {dem::swapped(rolling), dem::swapped(twisting)};
+        }
     };
 
     [[nodiscard]] ASPERITY_HOT_INLINE static RollingResult

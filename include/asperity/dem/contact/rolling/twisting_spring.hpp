@@ -26,6 +26,7 @@ struct TwistingSpring {
     /// (n and omega_i - omega_j both flip).
     struct state {
         double angle = 0.0;
+        [[nodiscard]] state swapped() const noexcept { return *this; }
     };
 
     /// mu_tw >= 0, k_t > 0 [N/m], C_tw >= 0 [N m s/rad].

@@ -57,6 +57,9 @@ struct ThorntonYin {
         detail::StoredVector displacement{};
         double previous_force = 0.0;
         bool peeled = false;
+        [[nodiscard]] state swapped() const noexcept {
+            return {{-displacement[0], -displacement[1], -displacement[2]}, previous_force, peeled};
+        }
     };
 
     /// E* [Pa] > 0, G* [Pa] > 0, mu >= 0.

@@ -80,8 +80,8 @@ public:
                 type_.capacity()) *
                    sizeof(std::uint32_t) +
                (x_.capacity()) * sizeof(Vec3) +
-               (radius_.capacity() + radii_.capacity()) * sizeof(double) +
-               id_.capacity() * sizeof(ParticleStore::Id) + free_.capacity() + small_.capacity();
+               (radius_.capacity() + radii_.capacity()) * sizeof(double) + free_.capacity() +
+               small_.capacity();
     }
 
 private:
@@ -111,12 +111,13 @@ private:
             out.push_back({s, t});
     }
 
-    // Turns the found slot pairs into index pairs in the row of the smaller id: once per
+    // Turns the found slot pairs into index pairs in the row of the smaller index: once per
     // listed pair rather than once per candidate.
     void orient(PairBuffer& out) const noexcept {
         for (FoundPair& e : out) {
             const std::uint32_t s = e.row, t = e.partner;
-            e = id_[s] < id_[t] ? FoundPair{index_[s], index_[t]} : FoundPair{index_[t], index_[s]};
+            e = index_[s] < index_[t] ? FoundPair{index_[s], index_[t]}
+                                      : FoundPair{index_[t], index_[s]};
         }
     }
 
@@ -372,7 +373,6 @@ private:
         x_.resize(n);
         radius_.resize(n);
         type_.resize(n);
-        id_.resize(n);
         index_.resize(n);
         free_.resize(n);
         small_.resize(n);
@@ -382,7 +382,6 @@ private:
             x_[s] = x[i];
             radius_[s] = p.radius(pi);
             type_[s] = p.type(pi);
-            id_[s] = p.id(pi);
             index_[s] = pi;
             free_[s] = p.is_free(pi);
             for (int a = 0; a < 3; ++a)
@@ -424,7 +423,6 @@ private:
     std::vector<std::uint32_t> start_, cursor_, cell_of_, index_, type_;
     std::vector<Vec3> x_;
     std::vector<double> radius_, radii_;
-    std::vector<ParticleStore::Id> id_;
     std::vector<std::uint8_t> free_, small_;
 };
 

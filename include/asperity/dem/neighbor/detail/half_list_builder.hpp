@@ -1,6 +1,6 @@
 #pragma once
 // Shared by the neighbour structures: the pair-acceptance rule and the assembly of found pairs
-// into a sorted CSR HalfPairList (pair stored in the row of the smaller id, rows ascending).
+// into a sorted CSR HalfPairList (pair stored in the row of the smaller index, rows ascending).
 #include "asperity/dem/neighbor/half_pair_list.hpp"
 #include "asperity/dem/neighbor/pair_cutoff.hpp"
 #include "asperity/dem/particles/particle_store.hpp"
@@ -22,7 +22,7 @@ namespace asperity::dem::detail {
     return branch.squaredNorm() < cut * cut;
 }
 
-/// A found pair: `row` is the particle with the smaller id.
+/// A found pair: `row` is the particle with the smaller index.
 struct FoundPair {
     std::uint32_t row;
     std::uint32_t partner;
@@ -75,8 +75,8 @@ public:
     }
     [[nodiscard]] PairBuffer& buffer(std::size_t t) noexcept { return found_[t]; }
     /// Records the unordered pair {i, j} in buffer 0; each pair must be added once.
-    void add(const ParticleStore& p, ParticleStore::Index i, ParticleStore::Index j) {
-        found_[0].push_back(p.id(i) < p.id(j) ? FoundPair{i, j} : FoundPair{j, i});
+    void add(ParticleStore::Index i, ParticleStore::Index j) {
+        found_[0].push_back(i < j ? FoundPair{i, j} : FoundPair{j, i});
     }
     void assemble(std::size_t rows, HalfPairList& out) {
         out.offsets.assign(rows + 1, 0);
