@@ -1,7 +1,7 @@
 // A pair's history seen from its other particle (swapped_state.hpp): the engine keeps a pair in
 // the row of its smaller index, and a re-sort can exchange i and j. Evaluated from j's side with
-// the swapped state, every law must give the same contact: force on j = -force on i, the torques
-// exchanged, and the history j's side accumulates is the swap of i's.
+// the swapped state, every law must give the same contact: force on j = -force on i and the
+// torques exchanged, at every step of a history loaded from i's side.
 #include "asperity/dem/contact/swapped_state.hpp"
 
 #include "asperity/dem/contact/contact.hpp"

@@ -197,9 +197,13 @@ TEST_CASE("more threads than rows: the empty force blocks add nothing") {
     // Two spheres meeting head-on above the plane: with 4 threads, blocks 2 and 3 hold no rows
     // and begin at the end of the store (they must not read past it).
     ParticleStore p;
-    p.add({.radius = 0.6e-3, .density = 7900.0, .position = Vec3(3e-3, 4e-3, 2e-3),
+    p.add({.radius = 0.6e-3,
+           .density = 7900.0,
+           .position = Vec3(3e-3, 4e-3, 2e-3),
            .velocity = Vec3(0.5, 0, 0)});
-    p.add({.radius = 0.6e-3, .density = 7900.0, .position = Vec3(4.3e-3, 4e-3, 2e-3),
+    p.add({.radius = 0.6e-3,
+           .density = 7900.0,
+           .position = Vec3(4.3e-3, 4e-3, 2e-3),
            .velocity = Vec3(-0.5, 0, 0)});
     const auto make = [&](std::size_t threads) {
         return GasSimulation<VerletList>(

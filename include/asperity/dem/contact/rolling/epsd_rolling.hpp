@@ -24,7 +24,7 @@ struct EpsdRolling {
     /// flips sign when i and j swap.
     struct state {
         detail::StoredVector angle{};
-        [[nodiscard]] state swapped() const noexcept { return {{-angle[0], -angle[1], -angle[2]}}; }
+        [[nodiscard]] state swapped() const noexcept { return {detail::negated(angle)}; }
     };
 
     /// mu_r >= 0, k_t > 0 [N/m], C_r >= 0 [N m s/rad].

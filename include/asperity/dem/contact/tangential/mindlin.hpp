@@ -18,9 +18,7 @@ struct Mindlin {
     /// displacement: s [m] of i relative to j, in the tangent plane; flips sign when i, j swap.
     struct state {
         detail::StoredVector displacement{};
-        [[nodiscard]] state swapped() const noexcept {
-            return {{-displacement[0], -displacement[1], -displacement[2]}};
-        }
+        [[nodiscard]] state swapped() const noexcept { return {detail::negated(displacement)}; }
     };
 
     /// K_t [N/m^2] > 0 and mu >= 0.

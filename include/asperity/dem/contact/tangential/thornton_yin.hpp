@@ -58,7 +58,7 @@ struct ThorntonYin {
         double previous_force = 0.0;
         bool peeled = false;
         [[nodiscard]] state swapped() const noexcept {
-            return {{-displacement[0], -displacement[1], -displacement[2]}, previous_force, peeled};
+            return {detail::negated(displacement), previous_force, peeled};
         }
     };
 

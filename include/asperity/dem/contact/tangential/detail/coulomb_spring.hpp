@@ -25,6 +25,10 @@ using StoredVector = std::array<double, 3>;
 [[nodiscard]] ASPERITY_HOT_INLINE StoredVector store(const Vec3& v) noexcept {
     return {v.x(), v.y(), v.z()};
 }
+/// -v: a vector of i relative to j seen from j (the states' swapped()).
+[[nodiscard]] constexpr StoredVector negated(const StoredVector& v) noexcept {
+    return {-v[0], -v[1], -v[2]};
+}
 
 /// The stored tangential vector `s` rotated into the plane normal to `n`, magnitude preserved:
 /// when the contact normal turns, the spring turns with it instead of losing its normal part.
