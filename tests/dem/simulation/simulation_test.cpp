@@ -327,6 +327,13 @@ TEST_CASE("the instability guard names the particles, the step and the time") {
     CHECK_THROWS_WITH_AS(nan.step(),
                          doctest::Contains("non-finite position or velocity of particle id 1"),
                          SimulationUnstable);
+    // The guard's sums run inside the integrator's last pass, part by part: the same with two
+    // threads (particle 1 in the second part) and with the other integrator.
+    Simulation<SteelModel, AllPairs, PositionVerlet<>, Open> nan_threads(p, table, config(1e-7, 2));
+    nan_threads.particles().velocity(1).y() = std::nan("");
+    CHECK_THROWS_WITH_AS(nan_threads.step(),
+                         doctest::Contains("non-finite position or velocity of particle id 1"),
+                         SimulationUnstable);
 }
 
 TEST_CASE("a sphere at rest on a plane or on a plate of wall particles loads it with its weight") {

@@ -21,8 +21,11 @@ struct PositionVerlet {
     void advance_positions(ParticleStore& p, double dt, detail::Parts parts = {}) const noexcept {
         detail::drift<Orientation>(p, 0.5 * dt, parts);
     }
-    void advance_velocities(ParticleStore& p, double dt, detail::Parts parts = {}) const noexcept {
-        detail::kick_drift<Orientation>(p, dt, 0.5 * dt, parts);
+    /// after(part, begin, end): run on each part's thread once its particles are done.
+    template <class After = detail::NoPartHook>
+    void advance_velocities(ParticleStore& p, double dt, detail::Parts parts = {},
+                            const After& after = {}) const noexcept {
+        detail::kick_drift<Orientation>(p, dt, 0.5 * dt, parts, after);
     }
 };
 

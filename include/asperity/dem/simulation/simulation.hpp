@@ -451,11 +451,30 @@ private:
         else
             integrator_.advance_positions(particles_, dt);
     }
+    // The NaN guard's sums (check_finite) ride along on each part's thread where the integrator
+    // takes a per-part hook: one parallel region less per step (docs/engine-core.md, Threads).
     void advance_velocities(double dt) {
-        if constexpr (requires { integrator_.advance_velocities(particles_, dt, parts()); })
+        part_sums_.assign(parts_.size() - 1, 0.0);
+        const auto sum_positions = [x = particles_.positions(),
+                                    this](std::size_t part, std::size_t begin, std::size_t end) {
+            double sum = 0.0;
+            for (std::size_t i = begin; i < end; ++i)
+                sum += x[i].sum();
+            part_sums_[part] = sum;
+        };
+        if constexpr (requires {
+                          integrator_.advance_velocities(particles_, dt, parts(), sum_positions);
+                      }) {
+            integrator_.advance_velocities(particles_, dt, parts(), sum_positions);
+            return;
+        } else if constexpr (requires {
+                                 integrator_.advance_velocities(particles_, dt, parts());
+                             }) {
             integrator_.advance_velocities(particles_, dt, parts());
-        else
+        } else {
             integrator_.advance_velocities(particles_, dt);
+        }
+        detail::for_each_part(parts_, particles_.owned_count(), sum_positions);
     }
     // Thread t's particles are [parts_[t], parts_[t + 1]): the rows of force block t.
     [[nodiscard]] detail::Parts parts() const noexcept { return parts_; }
@@ -650,7 +669,8 @@ private:
                 // Thread tn resets and reduces the particles of its blocks.
                 for (std::size_t b = tn; b < nb; b += tc)
                     reset_forces(std::min(parts_[b], n), std::min(parts_[b + 1], n));
-                ASPERITY_OMP_BARRIER
+                // No barrier: block b writes the store's entries of its own rows only (the
+                // rest goes to its spill buffers), which this thread has just reset.
                 for (std::size_t b = tn; b < nb; b += tc)
                     run_block<P>(b, observer);
                 ASPERITY_OMP_BARRIER
@@ -1256,20 +1276,12 @@ private:
     }
 
     // A non-finite velocity or force shows in the positions one step later; the sum costs one
-    // add per coordinate. Summed over parts() on their own threads: read by another core, the
-    // positions would be fetched back by the core that drifts them (one thread's drift took
-    // twice as long).
+    // add per coordinate. Summed over parts() on their own threads (advance_velocities): read by
+    // another core, the positions would be fetched back by the core that drifts them (one
+    // thread's drift took twice as long).
     void check_finite() {
         const auto x = particles_.positions();
         const auto v = particles_.velocities();
-        part_sums_.assign(parts_.size() - 1, 0.0);
-        detail::for_each_part(parts_, particles_.owned_count(),
-                              [&](std::size_t part, std::size_t begin, std::size_t end) {
-                                  double sum = 0.0;
-                                  for (std::size_t i = begin; i < end; ++i)
-                                      sum += x[i].sum();
-                                  part_sums_[part] = sum;
-                              });
         if (std::ranges::all_of(part_sums_, [](double s) { return std::isfinite(s); }))
             return;
         for (Index i = 0; i < particles_.owned_count(); ++i)
@@ -1315,7 +1327,7 @@ private:
     WallContactHistory<state> wall_history_;
     std::vector<Block> blocks_;
     std::vector<std::size_t> parts_{0, 0}; // block boundaries (parts())
-    std::vector<double> part_sums_;        // check_finite's, one per part
+    std::vector<double> part_sums_;        // the NaN guard's, one per part
     std::vector<double> row_cost_;         // partition_blocks's estimate per row
     std::vector<WallPart> wall_parts_;
     std::array<WallCandidates, wall_count> wall_candidates_;

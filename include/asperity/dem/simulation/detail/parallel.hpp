@@ -50,6 +50,13 @@ inline constexpr bool has_openmp =
 /// Particle ranges for for_each_part: bounds of the parts, or empty for a single part.
 using Parts = std::span<const std::size_t>;
 
+/// What a per-part pass runs after each part, on that part's thread: f(part, begin, end). The
+/// default does nothing; the Simulation hangs its NaN guard's sums here, which saves it a
+/// parallel region of its own per step.
+struct NoPartHook {
+    void operator()(std::size_t, std::size_t, std::size_t) const noexcept {}
+};
+
 /// Runs f(t, begin, end) for each part t = [bounds[t], bounds[t + 1]) of [0, n) (the last part
 /// runs to n), part t on OpenMP thread t (parts in order on one thread without OpenMP or with
 /// parallel == false: the same parts, so the same result); bounds of one part or none:
