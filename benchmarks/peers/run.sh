@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Times asperity (examples/bed) and LAMMPS (in.bed, in.gas) on the same machine, interleaved,
 # on the very same configurations, and prints particle-steps/s, their ratio and peak RSS per
-# particle (minus an empty run).
+# particle (minus an empty run), and each core's speed at the start, after every size and at
+# the end.
 #
 #   benchmarks/peers/run.sh BED_EXE DATA_DIR [OUT_DIR]
 #     BED_EXE   path to the built examples/bed (e.g. build/release/examples/bed)
@@ -116,6 +117,7 @@ for n in $sizes; do
         printf "%-8s %-8s %7s %14s %14s %7s %11s %12s %12s\n" bed "$n" "$t" "$a" "$l" "$ratio" \
             "$lo-$hi" "$ra" "$rl"
     done
+    calibrate "after N = $n" # a 2-thread row waits for the slower core: was there one?
 done
 
 if [ "${FLOW:-1}" = 1 ]; then
