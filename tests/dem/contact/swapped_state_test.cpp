@@ -91,9 +91,18 @@ TEST_CASE("Mindlin and Thornton-Yin: the swapped state gives the same contact") 
     }
 }
 
-TEST_CASE("a state without history fields is its own swap") {
-    struct Empty {};
-    static_assert(SwappableState<Empty>);
-    static_assert(!SwappableState<std::array<double, 3>>); // fields and no swapped(): refused
-    CHECK(std::is_empty_v<decltype(swapped(Empty{}))>);
+// A state without history fields is its own swap; one with fields and no swapped() is refused.
+namespace {
+struct Empty {};
+} // namespace
+static_assert(SwappableState<Empty> && std::is_empty_v<decltype(swapped(Empty{}))>);
+static_assert(!SwappableState<std::array<double, 3>>);
+
+TEST_CASE("Thornton-Yin's swap negates the displacement, keeps the scalars, and undoes itself") {
+    const ThorntonYin::state s{{1.0, -2.0, 3.0}, 4.5, true};
+    const ThorntonYin::state t = swapped(s);
+    CHECK(t.displacement == detail::StoredVector{-1.0, 2.0, -3.0});
+    CHECK(t.previous_force == 4.5);
+    CHECK(t.peeled);
+    CHECK(swapped(t).displacement == s.displacement);
 }

@@ -127,11 +127,11 @@ double energy_drift(const char* name, const GasRun& run) {
     const double drift = last - first;
     MESSAGE(std::string(name) << ", " << run.spheres << " spheres, seed " << run.seed
                               << ", dt = " << run.fraction_of_t_c << " t_c: relative energy drift "
-                              << drift << "; largest |E - E0| / E0 " << in_contact
-                              << "; momentum " << worst_momentum << "; " << impacts.collisions
+                              << drift << "; largest |E - E0| / E0 " << in_contact << "; momentum "
+                              << worst_momentum << "; " << impacts.collisions
                               << " collisions in the first " << run.observed_steps
                               << " steps, rms normal impact speed " << impacts.rms() << " m/s");
-    CHECK(worst_momentum < 1e-13); // round-off: pair forces are equal and opposite
+    CHECK(worst_momentum < 1e-13);   // round-off: pair forces are equal and opposite
     CHECK(impacts.collisions > 400); // many collisions were integrated
     // t_c is that of the typical collision (see the top).
     CHECK(std::abs(impacts.rms() - v_typical) < 0.1 * v_typical);

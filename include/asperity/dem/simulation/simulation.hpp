@@ -466,15 +466,13 @@ private:
                           integrator_.advance_velocities(particles_, dt, parts(), sum_positions);
                       }) {
             integrator_.advance_velocities(particles_, dt, parts(), sum_positions);
-            return;
-        } else if constexpr (requires {
-                                 integrator_.advance_velocities(particles_, dt, parts());
-                             }) {
-            integrator_.advance_velocities(particles_, dt, parts());
         } else {
-            integrator_.advance_velocities(particles_, dt);
+            if constexpr (requires { integrator_.advance_velocities(particles_, dt, parts()); })
+                integrator_.advance_velocities(particles_, dt, parts());
+            else
+                integrator_.advance_velocities(particles_, dt);
+            detail::for_each_part(parts_, particles_.owned_count(), sum_positions);
         }
-        detail::for_each_part(parts_, particles_.owned_count(), sum_positions);
     }
     // Thread t's particles are [parts_[t], parts_[t + 1]): the rows of force block t.
     [[nodiscard]] detail::Parts parts() const noexcept { return parts_; }
