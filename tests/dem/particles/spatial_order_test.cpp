@@ -61,3 +61,31 @@ TEST_CASE("layer_order keeps the current order within a cell and refuses bad arg
     CHECK_THROWS_AS((void)layer_order(p, 1e-7, 2), InvalidParameter);
     CHECK_NOTHROW((void)layer_order(p, 3.0 / (1 << 20), 2));
 }
+
+TEST_CASE("layer_order with bands: one band after the other, each layer by layer") {
+    // Layers along z, rows along x (the longer other axis: 3 cells against 2), which two
+    // bands cut at 1.5 cells: x in {0, 1}, then x in {2, 3}.
+    ParticleStore p = lattice();
+    p.reorder(layer_order(p, 1.0, 2, 2));
+    for (ParticleStore::Index k = 0; k < 24; ++k) {
+        const Vec3 x = p.position(k);
+        const ParticleStore::Index band = k / 12, within = k % 12;
+        CHECK(x.x() == double(2 * band + within / 3 % 2));
+        CHECK(x.y() == double(within % 3));
+        CHECK(x.z() == double(within / 6));
+    }
+    CHECK(layer_order(p, 1.0, 2, 1) == layer_order(p, 1.0, 2));
+    CHECK_THROWS_WITH_AS((void)layer_order(p, 1.0, 2, 0), doctest::Contains("'strips'"),
+                         InvalidParameter);
+}
+
+TEST_CASE("layer_strips: bands of at most about layer_particles per layer") {
+    // The 275 400 bed: 98 layers of one diameter along x, 2 810 particles each.
+    CHECK(layer_strips(275400, 98.0, 1.0, 2048) == 2);
+    CHECK(layer_strips(275400, 98.0, 1.0, 1406) == 2);
+    CHECK(layer_strips(275400, 98.0, 1.0, 1405) == 3);
+    CHECK(layer_strips(30600, 24.0, 1.0, 2048) == 1);
+    CHECK(layer_strips(100, 0.0, 1.0, 10) == 10); // flat: one layer
+    CHECK_THROWS_AS((void)layer_strips(100, 1.0, 1.0, 0), InvalidParameter);
+    CHECK_THROWS_AS((void)layer_strips(100, 1.0, 0.0, 10), InvalidParameter);
+}

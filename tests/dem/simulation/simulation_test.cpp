@@ -223,34 +223,40 @@ TEST_CASE("more threads than rows: the empty force blocks add nothing") {
 
 TEST_CASE("contact history survives neighbour rebuilds and re-sorting") {
     // Sliding spheres under friction: the history spring carries the tangential force, so a
-    // lost history would change the trajectory by far more than round-off.
-    auto sorted = [] {
-        SimulationConfig c = config(5e-8);
-        c.sort_interval = 1; // re-sort at every rebuild
-        return GasSimulation<VerletList>(
-            gas(), TypePairTable<SteelModel::params>::uniform(test::steel_params()), c, box,
-            VerletList(0.02e-3), PlaneWall(Vec3::Zero(), Vec3::UnitZ(), 0));
-    }();
-    auto reference = make_gas(AllPairs{});
-    double spring = 0.0;
-    for (int s = 0; s < 3000; ++s) {
-        sorted.step();
-        reference.step();
-        reference.pair_history().for_each_active(
-            reference.neighbours().pairs(), reference.particles(), [&](auto, auto, const auto& st) {
-                spring = std::max(spring, std::abs(st.tangential.displacement[0]));
-            });
+    // lost history would change the trajectory by far more than round-off. With 4 particles
+    // per layer the re-sort also cuts the layers into bands (layer_strips).
+    for (const std::size_t layer_particles : {std::size_t{2048}, std::size_t{4}}) {
+        CAPTURE(layer_particles);
+        auto sorted = [&] {
+            SimulationConfig c = config(5e-8);
+            c.sort_interval = 1; // re-sort at every rebuild
+            c.layer_particles = layer_particles;
+            return GasSimulation<VerletList>(
+                gas(), TypePairTable<SteelModel::params>::uniform(test::steel_params()), c, box,
+                VerletList(0.02e-3), PlaneWall(Vec3::Zero(), Vec3::UnitZ(), 0));
+        }();
+        auto reference = make_gas(AllPairs{});
+        double spring = 0.0;
+        for (int s = 0; s < 3000; ++s) {
+            sorted.step();
+            reference.step();
+            reference.pair_history().for_each_active(
+                reference.neighbours().pairs(), reference.particles(),
+                [&](auto, auto, const auto& st) {
+                    spring = std::max(spring, std::abs(st.tangential.displacement[0]));
+                });
+        }
+        CHECK(sorted.neighbours().build_count() > 5);
+        CHECK(spring > 0.0);
+        double worst = 0.0;
+        for (ParticleStore::Index i = 0; i < reference.particles().owned_count(); ++i) {
+            const auto id = reference.particles().id(i);
+            const auto j = *sorted.particles().index_of(id);
+            worst = std::max(
+                worst, (reference.particles().velocity(i) - sorted.particles().velocity(j)).norm());
+        }
+        CHECK(worst < 1e-12); // m/s: summation order differs after re-sorting, nothing else
     }
-    CHECK(sorted.neighbours().build_count() > 5);
-    CHECK(spring > 0.0);
-    double worst = 0.0;
-    for (ParticleStore::Index i = 0; i < reference.particles().owned_count(); ++i) {
-        const auto id = reference.particles().id(i);
-        const auto j = *sorted.particles().index_of(id);
-        worst = std::max(
-            worst, (reference.particles().velocity(i) - sorted.particles().velocity(j)).norm());
-    }
-    CHECK(worst < 1e-12); // m/s: summation order differs after re-sorting, nothing else
 }
 
 TEST_CASE("bad input is refused with a clear error") {
@@ -298,11 +304,15 @@ TEST_CASE("bad input is refused with a clear error") {
         CHECK_THROWS_WITH_AS(PSim(two, table, config(), tiny, VerletList(0.1e-3)),
                              doctest::Contains("periodic box length x"), InvalidParameter);
     }
-    SUBCASE("type without parameters, zero threads, empty store") {
+    SUBCASE("type without parameters, zero threads, zero layer particles, empty store") {
         ParticleStore p = two;
         p.add({.radius = 0.6e-3, .density = 7900.0, .type = 1, .position = Vec3(0, 5e-3, 0)});
         CHECK_THROWS_AS(Sim(p, table, config()), InvalidParameter);
         CHECK_THROWS_AS(Sim(two, table, config(1e-7, 0)), InvalidParameter);
+        SimulationConfig c = config();
+        c.layer_particles = 0;
+        CHECK_THROWS_WITH_AS(Sim(two, table, c), doctest::Contains("'layer_particles'"),
+                             InvalidParameter);
         CHECK_THROWS_AS(Sim(ParticleStore{}, table, config()), InvalidParameter);
     }
 }

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -24,12 +25,17 @@ namespace asperity::dem {
 /// largest particle diameter is a good choice): layer by layer along `layer_axis` (0, 1, 2),
 /// within a layer row by row along the longer of the other two axes (by the particles'
 /// extent), and along the shorter within a row, so consecutive rows are as close as they can
-/// be. Ties keep the current order, so the result is deterministic. At most 2^21 cells per
-/// axis.
+/// be. `strips` (>= 1) cuts the row axis into that many bands of equal width, taken one after
+/// another, each layer by layer: a layer of a band is `strips` times smaller, so the partners
+/// of a sweep fit a smaller cache, at the price of the pairs across a band face, whose partner
+/// is a band away in memory (layer_strips). Ties keep the current order, so the result is
+/// deterministic. At most 2^21 cells per axis.
 [[nodiscard]] inline std::vector<ParticleStore::Index>
-layer_order(const ParticleStore& p, double cell_size, int layer_axis) {
+layer_order(const ParticleStore& p, double cell_size, int layer_axis, std::uint32_t strips = 1) {
     check::positive("cell_size", cell_size, "m");
     check::in_range("layer_axis", layer_axis, 0, 2);
+    if (strips < 1)
+        throw InvalidParameter("strips", strips, "[1, inf)");
     const std::size_t n = p.owned_count();
     std::vector<ParticleStore::Index> order(n);
     if (n == 0)
@@ -45,25 +51,45 @@ layer_order(const ParticleStore& p, double cell_size, int layer_axis) {
     const int a = (layer_axis + 1) % 3, b = (layer_axis + 2) % 3;
     const std::array<int, 3> axes =
         cells[a] >= cells[b] ? std::array{layer_axis, a, b} : std::array{layer_axis, b, a};
-    struct Keyed { // 16 bytes; ordered by cell, then current index
+    struct Keyed { // 16 bytes; ordered by band, cell, then current index
         std::uint64_t key;
         ParticleStore::Index index;
+        std::uint32_t strip;
         bool operator<(const Keyed& o) const noexcept {
+            if (strip != o.strip)
+                return strip < o.strip;
             return key != o.key ? key < o.key : index < o.index;
         }
     };
+    const double strip_width = cells[axes[1]] / strips; // in cells
     std::vector<Keyed> keyed(n);
     for (ParticleStore::Index i = 0; i < n; ++i) {
         const Vec3 c = (p.position(i) - lo) / cell_size;
         std::uint64_t key = 0;
         for (const int axis : axes)
             key = key << 21 | static_cast<std::uint64_t>(c[axis]);
-        keyed[i] = {key, i};
+        const auto strip = strip_width > 0.0 ? static_cast<std::uint32_t>(c[axes[1]] / strip_width)
+                                             : std::uint32_t{0};
+        keyed[i] = {key, i, std::min(strip, strips - 1)};
     }
     std::sort(keyed.begin(), keyed.end());
     for (std::size_t k = 0; k < n; ++k)
         order[k] = keyed[k].index;
     return order;
+}
+
+/// Bands for layer_order so that a layer of one band holds at most about `layer_particles`
+/// particles: n particles spread over `extent` [m] along the layer axis, layers of
+/// `cell_size` [m]. Partner data and list entries take ~240 B per particle with a spring
+/// history, so 2 048 keep a layer's ~0.5 MB within a 1 MB L2 (docs/engine-core.md, Growth).
+[[nodiscard]] inline std::uint32_t layer_strips(std::size_t n, double extent, double cell_size,
+                                                std::size_t layer_particles) {
+    check::positive("cell_size", cell_size, "m");
+    check::positive("layer_particles", static_cast<double>(layer_particles), "");
+    const double layers = std::max(1.0, extent / cell_size);
+    const double per_layer = static_cast<double>(n) / layers;
+    return static_cast<std::uint32_t>(
+        std::max(1.0, std::ceil(per_layer / static_cast<double>(layer_particles))));
 }
 
 } // namespace asperity::dem

@@ -315,6 +315,8 @@ private:
             throw InvalidParameter("max_overlap_fraction", config_.max_overlap_fraction, "(0, 1]");
         if (config_.threads < 1)
             throw InvalidParameter("threads", 0.0, "[1, inf)");
+        if (config_.layer_particles < 1)
+            throw InvalidParameter("layer_particles", 0.0, "[1, inf)");
         for (int a = 0; a < 3; ++a)
             check::finite("gravity", config_.gravity[a]);
         if (particles_.empty())
@@ -500,7 +502,7 @@ private:
         history_.detach(neighbours_.pairs(), particles_);
         const std::uint64_t builds = rebuilds_++;
         if (config_.sort_interval > 0 && builds % config_.sort_interval == 0) {
-            particles_.reorder(layer_order(particles_, 2.0 * cutoff_.max_radius(), layer_axis()));
+            sort_particles();
             bind_walls();
         }
         build_neighbours();
@@ -511,14 +513,21 @@ private:
     // The layers of the re-sort are cut across the axis with the smallest area across it (from
     // the particles' extent), doubled on a periodic axis, whose cut has a second interface at
     // the periodic face: the smallest layers (a partner is at most one layer away in memory) and
-    // the flattest force-block interfaces. The 30 600 bed (20 d x 20 d x 65 d) is layered in z,
-    // the flat 3 400 bed in x.
-    [[nodiscard]] int layer_axis() const {
+    // the flattest force-block interfaces. A layer of more than config_.layer_particles is cut
+    // into bands. The 3 400 and 30 600 beds (11 d x 11 d and 33 d x 33 d, 25 d deep) are
+    // layered in z; the 275 400 bed (99 d x 99 d) in x, in two bands along y.
+    void sort_particles() {
         const std::size_t n = particles_.owned_count();
         if (n == 0)
-            return 2;
+            return;
+        const double cell = 2.0 * cutoff_.max_radius();
         const auto [lo, hi] = bounding_box(particles_.positions().first(n));
-        const Vec3 extent = hi - lo;
+        const int axis = layer_axis(hi - lo);
+        particles_.reorder(
+            layer_order(particles_, cell, axis,
+                        layer_strips(n, hi[axis] - lo[axis], cell, config_.layer_particles)));
+    }
+    [[nodiscard]] int layer_axis(const Vec3& extent) const {
         double best = std::numeric_limits<double>::infinity();
         int axis = 2;
         for (int a = 2; a >= 0; --a) { // ties go to z, then y

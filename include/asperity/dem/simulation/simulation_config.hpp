@@ -22,6 +22,9 @@ struct SimulationConfig {
     /// Re-sort the particles layer by layer (layer_order) at every sort_interval-th neighbour
     /// rebuild (1 = every rebuild, 0 = never). The first build is always sorted unless 0.
     std::size_t sort_interval = 20;
+    /// The re-sort cuts a layer into bands of at most about this many particles (> 0;
+    /// layer_strips): a larger layer's partners no longer fit the L2 cache.
+    std::size_t layer_particles = 2048;
     /// Sum the pair contacts' energy terms into step_energy() at every step (the energy budget
     /// needs it). false saves ~7 % of the pair loop; step_energy() then holds the analytic
     /// walls' terms only (refresh_forces() always sums everything).
