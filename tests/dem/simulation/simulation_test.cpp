@@ -193,6 +193,38 @@ TEST_CASE("a fixed thread count is bit-for-bit reproducible; counts differ by ro
     CHECK(worst < 1e-15);
 }
 
+namespace {
+// Nine spheres at rest, then A moving at 1 m/s towards B, 0.2 mm apart (not listed with a skin
+// of 0.05 mm): with 3 threads A and B are rows 9 and 10, in the last part, so only that part's
+// displacement check can call for the rebuild that lists them. Returns A's final velocity.
+template <class Integ>
+double bounce_in_last_part() {
+    ParticleStore p;
+    for (int k = 0; k < 9; ++k)
+        p.add({.radius = 0.6e-3, .density = 7900.0, .position = Vec3(0, 2e-3 * k, 0)});
+    p.add({.radius = 0.6e-3,
+           .density = 7900.0,
+           .position = Vec3(5e-3, 0, 0),
+           .velocity = Vec3(1, 0, 0)});
+    p.add({.radius = 0.6e-3, .density = 7900.0, .position = Vec3(6.4e-3, 0, 0)});
+    SimulationConfig c = config(1e-7, 3);
+    c.gravity = Vec3::Zero();
+    Simulation<SteelModel, VerletList, Integ, Open> sim(
+        p, TypePairTable<SteelModel::params>::uniform(test::steel_params()), c, Open{},
+        VerletList(0.05e-3));
+    sim.run(3000); // contact after ~2 000 steps, for ~50
+    CHECK(sim.neighbours().build_count() > 1);
+    return sim.particles().velocity(9).x();
+}
+} // namespace
+
+TEST_CASE("the displacement check in the drift: a rebuild due in the last part is not missed") {
+    // Without that rebuild A would pass through B at 1 m/s; with it, it hands B most of its
+    // momentum (equal masses: A keeps (1 - e) / 2 = 0.06 m/s for this model's e = 0.88).
+    CHECK(bounce_in_last_part<VelocityVerlet<>>() < 0.1);
+    CHECK(bounce_in_last_part<PositionVerlet<>>() < 0.1);
+}
+
 TEST_CASE("more threads than rows: the empty force blocks add nothing") {
     // Two spheres meeting head-on above the plane: with 4 threads, blocks 2 and 3 hold no rows
     // and begin at the end of the store (they must not read past it).

@@ -5,8 +5,8 @@
 // Both act on free owned particles only (fixed particles never move; prescribed ones are moved
 // by their wall group). Forces and torques in the store are those of the last evaluation.
 // Optional, detected by the Simulation: both take the particle parts of its threads
-// (detail::Parts), and advance_velocities also a hook run on each part's thread after its
-// particles (detail::NoPartHook's signature), e.g. VelocityVerlet.
+// (detail::Parts), and then a hook run on each part's thread after its particles
+// (detail::NoPartHook's signature), e.g. VelocityVerlet.
 #include "asperity/dem/particles/particle_store.hpp"
 
 #include <concepts>

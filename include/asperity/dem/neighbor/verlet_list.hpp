@@ -27,17 +27,28 @@ public:
     template <class B>
     [[nodiscard]] bool needs_rebuild(const ParticleStore& p, const B& boundary,
                                      detail::Parts parts = {}) const {
-        if (builds_ == 0 || p.layout_version() != layout_version_ ||
-            p.total_count() != reference_.size())
+        if (outdated(p))
             return true;
-        const double limit = 0.25 * skin_ * skin_; // (skin / 2)^2
         std::atomic<bool> moved{false};
         detail::for_each_part(parts, reference_.size(),
                               [&](std::size_t, std::size_t begin, std::size_t end) {
-                                  if (moved_beyond(p, boundary, limit, begin, end, &moved))
+                                  if (moved_beyond(p, boundary, begin, end, &moved))
                                       moved.store(true, std::memory_order_relaxed);
                               });
         return moved.load(std::memory_order_relaxed);
+    }
+    /// needs_rebuild in two halves, for a caller that checks the particles range by range
+    /// where it has just moved them (the Simulation, in its drift): whether the list was never
+    /// built or the store's layout changed since, and whether a particle in [begin, end)
+    /// moved more than skin / 2 since the build (valid only when not outdated).
+    [[nodiscard]] bool outdated(const ParticleStore& p) const noexcept {
+        return builds_ == 0 || p.layout_version() != layout_version_ ||
+               p.total_count() != reference_.size();
+    }
+    template <class B>
+    [[nodiscard]] bool moved_beyond(const ParticleStore& p, const B& boundary, std::size_t begin,
+                                    std::size_t end) const {
+        return moved_beyond(p, boundary, begin, end, nullptr);
     }
 
     /// Builds the list; with threads > 1 (and OpenMP) the pair search is split over the
@@ -65,7 +76,7 @@ public:
     }
 
 private:
-    // Whether a particle in [begin, end) moved more than sqrt(limit) since the build, scanned
+    // Whether a particle in [begin, end) moved more than skin / 2 since the build, scanned
     // in chunks with a branch-free maximum of the plain |x - x_0|^2. The minimum image never
     // lengthens a displacement and leaves one below skin / 2 (< half the box) unchanged, so a
     // chunk whose plain maximum is within the limit is done; only a chunk beyond it (a
@@ -73,9 +84,10 @@ private:
     // image: the same answer as checking every particle's minimum image. Stops at the first
     // particle beyond the limit, or once another thread has found one (`stop`).
     template <class B>
-    bool moved_beyond(const ParticleStore& p, const B& boundary, double limit, std::size_t begin,
-                      std::size_t end, const std::atomic<bool>* stop) const {
+    bool moved_beyond(const ParticleStore& p, const B& boundary, std::size_t begin, std::size_t end,
+                      const std::atomic<bool>* stop) const {
         constexpr std::size_t chunk = 256;
+        const double limit = 0.25 * skin_ * skin_; // (skin / 2)^2
         const Vec3* x = p.positions().data();
         const Vec3* x0 = reference_.data();
         for (std::size_t b = begin; b < end; b += chunk) {

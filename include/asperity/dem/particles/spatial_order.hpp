@@ -2,9 +2,9 @@
 // Spatial re-sorting: particles close in space become close in memory, so the neighbour loop
 // reads partners from cache. The order is by cells of a given size, layer by layer across one
 // axis: a partner is then never further away in memory than one layer of cells, which for a bed
-// of 20 d x 20 d is ~460 particles (in L2), where a Morton curve keeps most partners closer but
+// of 33 d x 33 d is ~1 220 particles (in L2), where a Morton curve keeps most partners closer but
 // sends those across its coarse block faces far away (measured against it in
-// docs/engine-core.md). A cut of the index range is a cut across the layer axis, so the
+// docs/engine-core.md). A larger layer is cut into bands (layer_strips). A cut of the index range is a cut across the layer axis, so the
 // Simulation's force blocks get flat interfaces without further work. ParticleStore::reorder
 // applies the order (every field follows) and the contact history is re-attached by particle id
 // afterwards (ContactHistory).

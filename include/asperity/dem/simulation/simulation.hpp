@@ -105,9 +105,11 @@ public:
         if (particles_.layout_version() != bound_layout_)
             initial_forces();
         const double t = time_ + Integ::force_time_fraction * dt; // when forces are evaluated
-        advance_positions(dt);
+        // The walls first (their motion depends on the last loads, not on the free particles),
+        // so the displacement check can ride along with the drift.
         move_walls(t, dt);
-        update_neighbours();
+        wrap_prescribed();
+        update_neighbours(advance_positions(dt));
         if (config_.track_energy)
             compute_forces<ForcePass{.commit = true, .energy = true}>(observer, t);
         else
@@ -447,11 +449,35 @@ private:
 
     // Integrators that take particle parts get the force blocks' (element-wise loops: the
     // result does not depend on it; each particle stays on the core that computes its forces).
-    void advance_positions(double dt) {
-        if constexpr (requires { integrator_.advance_positions(particles_, dt, parts()); })
-            integrator_.advance_positions(particles_, dt, parts());
-        else
-            integrator_.advance_positions(particles_, dt);
+    // Returns whether the neighbours need a rebuild. Where the structure checks a particle
+    // range and the integrator takes a per-part hook, the displacement check runs on each
+    // part's thread right after its drift: one parallel region less per step.
+    [[nodiscard]] bool advance_positions(double dt) {
+        if constexpr (requires(std::size_t k) {
+                          neighbours_.outdated(particles_);
+                          neighbours_.moved_beyond(particles_, boundary_, k, k);
+                          integrator_.advance_positions(particles_, dt, parts(),
+                                                        detail::NoPartHook{});
+                      }) {
+            const auto check_moved = [this](std::size_t part, std::size_t begin, std::size_t end) {
+                part_moved_[part] = neighbours_.moved_beyond(particles_, boundary_, begin, end);
+            };
+            if (neighbours_.outdated(particles_)) { // its reference positions do not apply
+                integrator_.advance_positions(particles_, dt, parts());
+                return true;
+            }
+            part_moved_.assign(parts_.size() - 1, 0);
+            integrator_.advance_positions(particles_, dt, parts(), check_moved);
+            return std::ranges::any_of(part_moved_, [](std::uint8_t moved) { return moved; }) ||
+                   neighbours_.moved_beyond(particles_, boundary_, particles_.owned_count(),
+                                            particles_.total_count()); // ghosts
+        } else {
+            if constexpr (requires { integrator_.advance_positions(particles_, dt, parts()); })
+                integrator_.advance_positions(particles_, dt, parts());
+            else
+                integrator_.advance_positions(particles_, dt);
+            return needs_rebuild();
+        }
     }
     // The NaN guard's sums (check_finite) ride along on each part's thread where the integrator
     // takes a per-part hook: one parallel region less per step (docs/engine-core.md, Threads).
@@ -495,7 +521,10 @@ private:
 
     void update_neighbours() {
         wrap_prescribed();
-        if (!force_rebuild_ && !needs_rebuild())
+        update_neighbours(needs_rebuild());
+    }
+    void update_neighbours(bool due) {
+        if (!force_rebuild_ && !due)
             return;
         force_rebuild_ = false;
         wrap_positions();
@@ -1335,6 +1364,7 @@ private:
     std::vector<Block> blocks_;
     std::vector<std::size_t> parts_{0, 0}; // block boundaries (parts())
     std::vector<double> part_sums_;        // the NaN guard's, one per part
+    std::vector<std::uint8_t> part_moved_; // the displacement check's, one per part
     std::vector<double> row_cost_;         // partition_blocks's estimate per row
     std::vector<WallPart> wall_parts_;
     std::array<WallCandidates, wall_count> wall_candidates_;

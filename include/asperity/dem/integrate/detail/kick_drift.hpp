@@ -48,13 +48,15 @@ void kick(ParticleStore& p, double h, Parts parts, const After& after = {}) noex
                   });
 }
 
-template <OrientationUpdate Orientation>
-void drift(ParticleStore& p, double h, Parts parts) noexcept {
+template <OrientationUpdate Orientation, class After = NoPartHook>
+void drift(ParticleStore& p, double h, Parts parts, const After& after = {}) noexcept {
     const KickDriftArrays a(p);
-    for_each_part(parts, p.owned_count(), [&](std::size_t, std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i)
-            a.drift<Orientation>(i, h);
-    });
+    for_each_part(parts, p.owned_count(),
+                  [&](std::size_t part, std::size_t begin, std::size_t end) {
+                      for (std::size_t i = begin; i < end; ++i)
+                          a.drift<Orientation>(i, h);
+                      after(part, begin, end);
+                  });
 }
 
 /// A kick by h_kick, then a drift by h_drift, particle by particle.
