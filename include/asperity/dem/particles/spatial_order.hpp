@@ -4,10 +4,10 @@
 // axis: a partner is then never further away in memory than one layer of cells, which for a bed
 // of 33 d x 33 d is ~1 220 particles (in L2), where a Morton curve keeps most partners closer but
 // sends those across its coarse block faces far away (measured against it in
-// docs/engine-core.md). A larger layer is cut into bands (layer_strips). A cut of the index range is a cut across the layer axis, so the
-// Simulation's force blocks get flat interfaces without further work. ParticleStore::reorder
-// applies the order (every field follows) and the contact history is re-attached by particle id
-// afterwards (ContactHistory).
+// docs/engine-core.md). A larger layer is cut into bands (layer_strips). A cut of the index range
+// is a cut across the layer axis, so the Simulation's force blocks get flat interfaces without
+// further work. ParticleStore::reorder applies the order (every field follows) and the contact
+// history is re-attached by particle id afterwards (ContactHistory).
 #include "asperity/core/error.hpp"
 #include "asperity/dem/particles/bounding_box.hpp"
 #include "asperity/dem/particles/particle_store.hpp"

@@ -459,16 +459,17 @@ private:
                           integrator_.advance_positions(particles_, dt, parts(),
                                                         detail::NoPartHook{});
                       }) {
-            const auto check_moved = [this](std::size_t part, std::size_t begin, std::size_t end) {
-                part_moved_[part] = neighbours_.moved_beyond(particles_, boundary_, begin, end);
-            };
-            if (neighbours_.outdated(particles_)) { // its reference positions do not apply
-                integrator_.advance_positions(particles_, dt, parts());
-                return true;
-            }
+            // An outdated list's reference positions do not apply: a rebuild is due anyway.
+            const bool outdated = neighbours_.outdated(particles_);
             part_moved_.assign(parts_.size() - 1, 0);
-            integrator_.advance_positions(particles_, dt, parts(), check_moved);
-            return std::ranges::any_of(part_moved_, [](std::uint8_t moved) { return moved; }) ||
+            integrator_.advance_positions(
+                particles_, dt, parts(), [&](std::size_t part, std::size_t begin, std::size_t end) {
+                    if (!outdated)
+                        part_moved_[part] =
+                            neighbours_.moved_beyond(particles_, boundary_, begin, end);
+                });
+            return outdated ||
+                   std::ranges::any_of(part_moved_, [](std::uint8_t moved) { return moved; }) ||
                    neighbours_.moved_beyond(particles_, boundary_, particles_.owned_count(),
                                             particles_.total_count()); // ghosts
         } else {
