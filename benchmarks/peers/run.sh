@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Times asperity (examples/bed) and LAMMPS (in.bed, in.gas) on the same machine, interleaved,
 # on the very same configurations, and prints particle-steps/s, their ratio and peak RSS per
-# particle (minus an empty run), and each core's speed at the start, after every size and at
-# the end.
+# particle (minus an empty run), and each core's speed, alone and with all cores at once, at
+# the start, after every size and at the end.
 #
 #   benchmarks/peers/run.sh BED_EXE DATA_DIR [OUT_DIR]
 #     BED_EXE   path to the built examples/bed (e.g. build/release/examples/bed)
@@ -81,11 +81,24 @@ compare() {
     summary "${v[@]}"
 }
 
-calibrate() { # the 3 400 bed, 3 000 steps, on each core
-    local line="core speeds ($1), asperity 3 400 bed, particle-steps/s:"
-    for c in $(seq 0 $(($(nproc) - 1))); do
-        line+=" core $c $(cpu=$c run_bed 1 --data "$data/settled_bed_3400.data" --steps 3000)"
+# The 3 400 bed, 3 000 steps, one thread on each core in turn, then on all cores at once: the
+# sum at once over the sum alone is what this host gives a perfectly parallel code right now
+# (a shared host's vCPUs can slow each other: a 2-thread row is bounded by it).
+calibrate() {
+    local line="core speeds ($1), asperity 3 400 bed, particle-steps/s:" alone=() together=()
+    local cores=$(($(nproc) - 1)) c
+    for c in $(seq 0 "$cores"); do
+        alone+=("$(cpu=$c run_bed 1 --data "$data/settled_bed_3400.data" --steps 3000)")
+        line+=" core $c ${alone[-1]}"
     done
+    for c in $(seq 0 "$cores"); do
+        cpu=$c run_bed 1 --data "$data/settled_bed_3400.data" --steps 3000 > "$out/at_once.$c" &
+    done
+    wait
+    for c in $(seq 0 "$cores"); do together+=("$(cat "$out/at_once.$c")"); done
+    line+="; all at once ${together[*]}: $(python3 -c 'import sys
+v = [float(x) for x in sys.argv[1:]]; h = len(v) // 2
+print("%.2f" % (sum(v[h:]) / sum(v[:h]) * h))' "${alone[@]}" "${together[@]}")x one core (perfect: $((cores + 1)))"
     echo "$line"
 }
 calibrate start
