@@ -82,24 +82,24 @@ compare() {
 }
 
 # The 3 400 bed, 3 000 steps, one thread on each core in turn, then on all cores at once: the
-# sum at once over the sum alone is what this host gives a perfectly parallel code right now
-# (a shared host's vCPUs can slow each other: a 2-thread row is bounded by it).
+# sum at once over the mean alone is what this host gives a perfectly parallel code right now
+# (a shared host's vCPUs can slow each other: a 2-thread row is bounded by it; above N, the
+# host itself sped up between the runs).
+calibration_run() { cpu=$1 run_bed 1 --data "$data/settled_bed_3400.data" --steps 3000; }
 calibrate() {
-    local line="core speeds ($1), asperity 3 400 bed, particle-steps/s:" alone=() together=()
-    local cores=$(($(nproc) - 1)) c
-    for c in $(seq 0 "$cores"); do
-        alone+=("$(cpu=$c run_bed 1 --data "$data/settled_bed_3400.data" --steps 3000)")
+    local line="core speeds ($1), asperity 3 400 bed, particle-steps/s:" alone=() together=() c
+    local cores=$(seq 0 $(($(nproc) - 1)))
+    for c in $cores; do
+        alone+=("$(calibration_run "$c")")
         line+=" core $c ${alone[-1]}"
     done
-    for c in $(seq 0 "$cores"); do
-        cpu=$c run_bed 1 --data "$data/settled_bed_3400.data" --steps 3000 > "$out/at_once.$c" &
-    done
+    for c in $cores; do calibration_run "$c" > "$out/at_once.$c" & done
     wait
-    for c in $(seq 0 "$cores"); do together+=("$(cat "$out/at_once.$c")"); done
+    for c in $cores; do together+=("$(cat "$out/at_once.$c")"); done
     line+="; all at once ${together[*]}: $(python3 -c 'import sys
-v = [float(x) for x in sys.argv[1:]]; h = len(v) // 2
-print("%.2f" % (sum(v[h:]) / sum(v[:h]) * h))' "${alone[@]}" "${together[@]}")x one core (perfect: $((cores + 1)))"
-    echo "$line"
+alone, together = ([float(x) for x in s.split()] for s in sys.argv[1:])
+print("%.2f" % (sum(together) / (sum(alone) / len(alone))))' "${alone[*]}" "${together[*]}")x"
+    echo "$line one core (perfect: $(nproc))"
 }
 calibrate start
 
