@@ -109,12 +109,10 @@ public:
         // so the displacement check can ride along with the drift.
         move_walls(t, dt);
         wrap_prescribed();
-        update_neighbours(advance_positions(dt));
         if (config_.track_energy)
-            compute_forces<ForcePass{.commit = true, .energy = true}>(observer, t);
+            advance<ForcePass{.commit = true, .energy = true, .kick = true}>(observer, t, dt);
         else
-            compute_forces<ForcePass{.commit = true, .energy = false}>(observer, t);
-        advance_velocities(dt);
+            advance<ForcePass{.commit = true, .energy = false, .kick = true}>(observer, t, dt);
         time_ += dt;
         ++steps_;
         check_finite();
@@ -250,11 +248,13 @@ public:
     }
 
 private:
-    // What a force evaluation does besides forces: commit the contact history (a step) and
-    // sum the contact energies (the compiler drops the energy terms of every law when not).
+    // What a force evaluation does besides forces: commit the contact history (a step), sum
+    // the contact energies (the compiler drops the energy terms of every law when not), and
+    // advance the velocities (the second half of a step: advance_velocities).
     struct ForcePass {
         bool commit;
         bool energy;
+        bool kick = false;
     };
     struct Worst {
         double ratio = 0.0;
@@ -453,25 +453,10 @@ private:
     // range and the integrator takes a per-part hook, the displacement check runs on each
     // part's thread right after its drift: one parallel region less per step.
     [[nodiscard]] bool advance_positions(double dt) {
-        if constexpr (requires(std::size_t k) {
-                          neighbours_.outdated(particles_);
-                          neighbours_.moved_beyond(particles_, boundary_, k, k);
-                          integrator_.advance_positions(particles_, dt, parts(),
-                                                        detail::NoPartHook{});
-                      }) {
-            // An outdated list's reference positions do not apply: a rebuild is due anyway.
-            const bool outdated = neighbours_.outdated(particles_);
-            part_moved_.assign(parts_.size() - 1, 0);
-            integrator_.advance_positions(
-                particles_, dt, parts(), [&](std::size_t part, std::size_t begin, std::size_t end) {
-                    if (!outdated)
-                        part_moved_[part] =
-                            neighbours_.moved_beyond(particles_, boundary_, begin, end);
-                });
-            return outdated ||
-                   std::ranges::any_of(part_moved_, [](std::uint8_t moved) { return moved; }) ||
-                   neighbours_.moved_beyond(particles_, boundary_, particles_.owned_count(),
-                                            particles_.total_count()); // ghosts
+        if constexpr (checks_on_parts) {
+            start_drift();
+            drift_parts(dt);
+            return drifted_out();
         } else {
             if constexpr (requires { integrator_.advance_positions(particles_, dt, parts()); })
                 integrator_.advance_positions(particles_, dt, parts());
@@ -480,10 +465,43 @@ private:
             return needs_rebuild();
         }
     }
+    static constexpr bool checks_on_parts = requires(const Integ& integrator, Neighbours& list,
+                                                     ParticleStore& p, const Bnd& boundary,
+                                                     detail::Parts parts, std::size_t k) {
+        list.outdated(p);
+        list.moved_beyond(p, boundary, k, k);
+        integrator.advance_positions(p, 1.0, parts, detail::NoPartHook{});
+    };
+    // The three pieces of advance_positions where the displacement check rides along: before
+    // the drift; the drift, over parts() (inside a parallel region: this thread's parts);
+    // whether a particle drifted out of its skin (after all parts are done).
+    void start_drift() {
+        // An outdated list's reference positions do not apply: a rebuild is due anyway.
+        drift_outdated_ = neighbours_.outdated(particles_);
+        part_moved_.assign(parts_.size() - 1, 0);
+    }
+    void drift_parts(double dt) {
+        integrator_.advance_positions(
+            particles_, dt, parts(), [&](std::size_t part, std::size_t begin, std::size_t end) {
+                if (!drift_outdated_)
+                    part_moved_[part] = neighbours_.moved_beyond(particles_, boundary_, begin, end);
+            });
+    }
+    [[nodiscard]] bool drifted_out() const {
+        return drift_outdated_ ||
+               std::ranges::any_of(part_moved_, [](std::uint8_t moved) { return moved; }) ||
+               neighbours_.moved_beyond(particles_, boundary_, particles_.owned_count(),
+                                        particles_.total_count()); // ghosts
+    }
+
+    static constexpr bool kicks_on_parts = requires(const Integ& integrator, ParticleStore& p,
+                                                    detail::Parts parts) {
+        integrator.advance_velocities(p, 1.0, parts, detail::NoPartHook{});
+    };
     // The NaN guard's sums (check_finite) ride along on each part's thread where the integrator
     // takes a per-part hook: one parallel region less per step (docs/engine-core.md, Threads).
+    // Inside a parallel region (force_pass), each thread advances its own parts.
     void advance_velocities(double dt) {
-        part_sums_.assign(parts_.size() - 1, 0.0);
         const auto sum_positions = [x = particles_.positions(),
                                     this](std::size_t part, std::size_t begin, std::size_t end) {
             double sum = 0.0;
@@ -491,9 +509,7 @@ private:
                 sum += x[i].sum();
             part_sums_[part] = sum;
         };
-        if constexpr (requires {
-                          integrator_.advance_velocities(particles_, dt, parts(), sum_positions);
-                      }) {
+        if constexpr (kicks_on_parts) {
             integrator_.advance_velocities(particles_, dt, parts(), sum_positions);
         } else {
             if constexpr (requires { integrator_.advance_velocities(particles_, dt, parts()); })
@@ -633,6 +649,7 @@ private:
         for (std::size_t b = 0; b < nb; ++b)
             parts_[b] = blocks_[b].row_begin;
         parts_[nb] = rows;
+        part_sums_.assign(nb, 0.0);
         if (nb > 1) // each block on the thread that will run it
             detail::for_each_part(parts_, rows, [&](std::size_t b, std::size_t, std::size_t) {
                 find_foreign(blocks_[b]);
@@ -684,37 +701,106 @@ private:
         block.torque.resize(span);
     }
 
+    template <class Observer>
+    static constexpr bool observes_contacts = requires(Observer& o) {
+        o.on_contact(std::declval<ContactRecord<result>>());
+    };
+    template <class Observer>
+    static constexpr bool adds_forces =
+        requires(Observer& o, ParticleStore& p) { o.add_forces(p, 0.0); };
+    // Whether the velocities can be advanced on the force region's threads, each kicking the
+    // particles it has just reduced: nothing may come between (an observer's add_forces).
+    template <ForcePass P, class Observer>
+    static constexpr bool kick_in_force_pass = P.kick && kicks_on_parts && !adds_forces<Observer>;
+    // Whether a whole step, drift to kick, can run in one parallel region.
+    template <class Observer>
+    static constexpr bool one_region_steps = detail::has_openmp && checks_on_parts &&
+                                             kicks_on_parts && !observes_contacts<Observer> &&
+                                             !adds_forces<Observer>;
+
+    // The drift, the neighbour update, the forces and the velocities of a step. With threads
+    // and nothing serial between them (no rebuild due, no observer) they run in one parallel
+    // region, synchronised twice: a fork and a join less than a region for each of the drift,
+    // the forces and the kick (docs/engine-core.md, Threads).
+    template <ForcePass P, class Observer>
+    void advance(Observer& observer, double t, double dt) {
+        if constexpr (one_region_steps<Observer>) {
+            if (blocks_.size() > 1 && !force_rebuild_) {
+                // Where the surface walls look for candidates depends on the walls' motion,
+                // which is done: ready before the drift, as after it.
+                prepare_surface_walls();
+                start_drift();
+                bool rebuild = false;
+                ASPERITY_OMP_PARALLEL(static_cast<int>(blocks_.size())) {
+                    drift_parts(dt);
+                    ASPERITY_OMP_BARRIER
+                    // The same answer on every thread: all parts are done and nothing writes.
+                    const bool out = drifted_out();
+                    if (!out)
+                        force_pass<P>(observer);
+                    if (detail::thread_number() == 0)
+                        rebuild = out;
+                }
+                if (!rebuild) {
+                    finish_forces<P>(observer, t, true);
+                    return;
+                }
+                update_neighbours(true);
+                compute_forces<P>(observer, t);
+                return;
+            }
+        }
+        update_neighbours(advance_positions(dt));
+        compute_forces<P>(observer, t);
+    }
+
     template <ForcePass P, class Observer>
     void compute_forces(Observer& observer, double t) {
         const std::size_t n = particles_.owned_count();
-        constexpr bool observed = requires(Observer & o, const ContactRecord<result>& r) {
-            o.on_contact(r);
-        };
         const std::size_t nb = blocks_.size();
         prepare_surface_walls();
-        if (nb == 1 || observed || !detail::has_openmp) {
+        const bool threaded = nb > 1 && !observes_contacts<Observer> && detail::has_openmp;
+        if (!threaded) {
             reset_forces(0, n);
             for (std::size_t b = 0; b < nb; ++b)
                 run_block<P>(b, observer);
             if (nb > 1)
                 reduce_blocks(0, n);
         } else {
-            // One parallel region per force evaluation: body forces, blocks, reduction.
-            ASPERITY_OMP_PARALLEL(static_cast<int>(nb)) {
-                const auto tc = static_cast<std::size_t>(detail::thread_count());
-                const auto tn = static_cast<std::size_t>(detail::thread_number());
-                // Thread tn resets and reduces the particles of its blocks.
-                for (std::size_t b = tn; b < nb; b += tc)
-                    reset_forces(std::min(parts_[b], n), std::min(parts_[b + 1], n));
-                // No barrier: block b writes the store's entries of its own rows only (the
-                // rest goes to its spill buffers), which this thread has just reset.
-                for (std::size_t b = tn; b < nb; b += tc)
-                    run_block<P>(b, observer);
-                ASPERITY_OMP_BARRIER
-                for (std::size_t b = tn; b < nb; b += tc)
-                    reduce_blocks(std::min(parts_[b], n), std::min(parts_[b + 1], n));
-            }
+            // One parallel region per force evaluation: body forces, blocks, reduction, and
+            // the velocities where kick_in_force_pass.
+            ASPERITY_OMP_PARALLEL(static_cast<int>(nb)) { force_pass<P>(observer); }
         }
+        finish_forces<P>(observer, t, threaded);
+    }
+
+    // One thread's share of a force evaluation, inside a parallel region of blocks_.size()
+    // threads: body forces, its blocks, the reduction of its particles, and their velocities
+    // where kick_in_force_pass.
+    template <ForcePass P, class Observer>
+    void force_pass(Observer& observer) {
+        const std::size_t n = particles_.owned_count();
+        const std::size_t nb = blocks_.size();
+        const auto tc = static_cast<std::size_t>(detail::thread_count());
+        const auto tn = static_cast<std::size_t>(detail::thread_number());
+        // Thread tn resets and reduces the particles of its blocks.
+        for (std::size_t b = tn; b < nb; b += tc)
+            reset_forces(std::min(parts_[b], n), std::min(parts_[b + 1], n));
+        // No barrier: block b writes the store's entries of its own rows only (the rest goes
+        // to its spill buffers), which this thread has just reset.
+        for (std::size_t b = tn; b < nb; b += tc)
+            run_block<P>(b, observer);
+        ASPERITY_OMP_BARRIER
+        for (std::size_t b = tn; b < nb; b += tc)
+            reduce_blocks(std::min(parts_[b], n), std::min(parts_[b + 1], n));
+        if constexpr (kick_in_force_pass<P, Observer>)
+            advance_velocities(config_.time_step); // this thread's parts
+    }
+
+    // The serial end of a force evaluation; threaded: whether force_pass ran on threads (and
+    // so has advanced the velocities where kick_in_force_pass).
+    template <ForcePass P, class Observer>
+    void finish_forces(Observer& observer, double t, bool threaded) {
         energy_ = StepEnergy{};
         worst_ = Worst{};
         for (const Block& block : blocks_) {
@@ -728,8 +814,11 @@ private:
             if (worst_.ratio > config_.max_overlap_fraction)
                 throw SimulationUnstable(instability_message(overlap_description()));
         }
-        if constexpr (requires { observer.add_forces(particles_, t); })
+        if constexpr (adds_forces<Observer>)
             observer.add_forces(particles_, t);
+        if constexpr (P.kick)
+            if (!threaded || !kick_in_force_pass<P, Observer>)
+                advance_velocities(config_.time_step);
     }
 
     // Gravity on free particles, zero torque, for particles [begin, end).
@@ -1025,11 +1114,6 @@ private:
                                                           at(r, l, *refs[l])});
         }
     }
-
-    template <class Observer>
-    static constexpr bool observes_contacts = requires(Observer& o) {
-        o.on_contact(std::declval<ContactRecord<result>>());
-    };
 
     // What one active pair adds to its particles and the step's sums.
     struct PairEffect {
@@ -1366,6 +1450,7 @@ private:
     std::vector<std::size_t> parts_{0, 0}; // block boundaries (parts())
     std::vector<double> part_sums_;        // the NaN guard's, one per part
     std::vector<std::uint8_t> part_moved_; // the displacement check's, one per part
+    bool drift_outdated_ = false;          // the displacement check's: a rebuild is due anyway
     std::vector<double> row_cost_;         // partition_blocks's estimate per row
     std::vector<WallPart> wall_parts_;
     std::array<WallCandidates, wall_count> wall_candidates_;

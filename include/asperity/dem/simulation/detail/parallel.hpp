@@ -46,6 +46,13 @@ inline constexpr bool has_openmp =
     return 1;
 #endif
 }
+[[nodiscard]] inline bool in_parallel() noexcept {
+#if defined(_OPENMP)
+    return omp_in_parallel() != 0;
+#else
+    return false;
+#endif
+}
 
 /// Particle ranges for for_each_part: bounds of the parts, or empty for a single part.
 using Parts = std::span<const std::size_t>;
@@ -62,7 +69,9 @@ struct NoPartHook {
 /// parallel == false: the same parts, so the same result); bounds of one part or none:
 /// f(0, 0, n).
 /// The Simulation gives every per-particle pass the same parts as its force blocks, so each
-/// particle's data is written by one core only and stays in its cache.
+/// particle's data is written by one core only and stays in its cache. Called inside a parallel
+/// region (the Simulation's force region), each thread of it runs its own parts, the same
+/// ones, without a region of its own.
 template <class F>
 void for_each_part(Parts bounds, std::size_t n, F&& f, bool parallel = true) {
     const std::size_t parts = bounds.size() < 2 ? 1 : bounds.size() - 1;
@@ -78,11 +87,16 @@ void for_each_part(Parts bounds, std::size_t n, F&& f, bool parallel = true) {
             run(t);
         return;
     }
-    ASPERITY_OMP_PARALLEL(static_cast<int>(parts)) {
+    const auto own_parts = [&] {
         const auto tc = static_cast<std::size_t>(thread_count());
         for (auto t = static_cast<std::size_t>(thread_number()); t < parts; t += tc)
             run(t);
+    };
+    if (in_parallel()) {
+        own_parts();
+        return;
     }
+    ASPERITY_OMP_PARALLEL(static_cast<int>(parts)) { own_parts(); }
 }
 
 } // namespace asperity::dem::detail
