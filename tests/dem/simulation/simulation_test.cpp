@@ -225,6 +225,27 @@ TEST_CASE("the displacement check in the drift: a rebuild due in the last part i
     CHECK(bounce_in_last_part<PositionVerlet<>>() < 0.1);
 }
 
+TEST_CASE("simulations stepped on the threads of a user's parallel region run as alone") {
+    // One simulation per thread of the user's (a parameter sweep): the engine's per-part passes
+    // must not take the user's threads for its own and skip parts (rebuilds, the first step).
+    auto alone = make_gas(VerletList(0.05e-3), 2);
+    auto first = make_gas(VerletList(0.05e-3), 2);
+    auto second = make_gas(VerletList(0.05e-3), 2);
+    for (int s = 0; s < 1500; ++s)
+        alone.step();
+    GasSimulation<VerletList>* sims[] = {&first, &second};
+    ASPERITY_OMP_PARALLEL_FOR(2)
+    for (int k = 0; k < 2; ++k)
+        for (int s = 0; s < 1500; ++s)
+            sims[k]->step();
+    REQUIRE(alone.neighbours().build_count() > 1);
+    int differing = 0;
+    for (ParticleStore::Index i = 0; i < alone.particles().owned_count(); ++i)
+        for (const auto* sim : sims)
+            differing += sim->particles().position(i) != alone.particles().position(i);
+    CHECK(differing == 0);
+}
+
 TEST_CASE("more threads than rows: the empty force blocks add nothing") {
     // Two spheres meeting head-on above the plane: with 4 threads, blocks 2 and 3 hold no rows
     // and begin at the end of the store (they must not read past it).

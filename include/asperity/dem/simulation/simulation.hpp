@@ -731,7 +731,7 @@ private:
                 prepare_surface_walls();
                 start_drift();
                 bool rebuild = false;
-                ASPERITY_OMP_PARALLEL(static_cast<int>(blocks_.size())) {
+                detail::run_on_threads(blocks_.size(), [&] {
                     drift_parts(dt);
                     ASPERITY_OMP_BARRIER
                     // The same answer on every thread: all parts are done and nothing writes.
@@ -740,7 +740,7 @@ private:
                         force_pass<P>(observer);
                     if (detail::thread_number() == 0)
                         rebuild = out;
-                }
+                });
                 if (!rebuild) {
                     finish_forces<P>(observer, t, true);
                     return;
@@ -769,7 +769,7 @@ private:
         } else {
             // One parallel region per force evaluation: body forces, blocks, reduction, and
             // the velocities where kick_in_force_pass.
-            ASPERITY_OMP_PARALLEL(static_cast<int>(nb)) { force_pass<P>(observer); }
+            detail::run_on_threads(nb, [&] { force_pass<P>(observer); });
         }
         finish_forces<P>(observer, t, threaded);
     }

@@ -46,12 +46,20 @@ inline constexpr bool has_openmp =
     return 1;
 #endif
 }
-[[nodiscard]] inline bool in_parallel() noexcept {
-#if defined(_OPENMP)
-    return omp_in_parallel() != 0;
-#else
-    return false;
-#endif
+
+/// Whether this thread runs an engine region (run_on_threads). Not omp_in_parallel(): a user
+/// may step a Simulation inside a parallel region of their own (one simulation per thread).
+inline thread_local bool in_engine_region = false;
+
+/// Runs f() on n OpenMP threads (once, serially, without OpenMP), each marked as a thread of
+/// an engine region for the for_each_part calls inside f.
+template <class F>
+void run_on_threads(std::size_t n, F&& f) {
+    ASPERITY_OMP_PARALLEL(static_cast<int>(n)) {
+        in_engine_region = true;
+        f();
+        in_engine_region = false;
+    }
 }
 
 /// Particle ranges for for_each_part: bounds of the parts, or empty for a single part.
@@ -69,9 +77,9 @@ struct NoPartHook {
 /// parallel == false: the same parts, so the same result); bounds of one part or none:
 /// f(0, 0, n).
 /// The Simulation gives every per-particle pass the same parts as its force blocks, so each
-/// particle's data is written by one core only and stays in its cache. Called inside a parallel
-/// region (the Simulation's force region), each thread of it runs its own parts, the same
-/// ones, without a region of its own.
+/// particle's data is written by one core only and stays in its cache. Called inside an engine
+/// region (run_on_threads), each of its threads runs its own parts, the same ones, without a
+/// region of its own.
 template <class F>
 void for_each_part(Parts bounds, std::size_t n, F&& f, bool parallel = true) {
     const std::size_t parts = bounds.size() < 2 ? 1 : bounds.size() - 1;
@@ -92,11 +100,10 @@ void for_each_part(Parts bounds, std::size_t n, F&& f, bool parallel = true) {
         for (auto t = static_cast<std::size_t>(thread_number()); t < parts; t += tc)
             run(t);
     };
-    if (in_parallel()) {
+    if (in_engine_region)
         own_parts();
-        return;
-    }
-    ASPERITY_OMP_PARALLEL(static_cast<int>(parts)) { own_parts(); }
+    else
+        run_on_threads(parts, own_parts);
 }
 
 } // namespace asperity::dem::detail
