@@ -5,13 +5,15 @@
 //                 Periodic<Axis::x, Axis::y>, PlaneWall, WallGroup<WallGroupFreeAxis>>.
 //
 // One step (docs/engine-core.md):
-//   1. integrator.advance_positions (free particles)
-//   2. walls move to the force time (ParticleWall members placed rigidly, SurfaceWall move_to)
-//   3. positions wrapped into the periodic box
-//   4. neighbour update: if needed, detach history -> (re-sort) -> build -> attach history
-//   5. forces: gravity, pair loop over the half list (blocks, optionally threaded), analytic
+//   1. walls move to the force time (ParticleWall members placed rigidly, SurfaceWall move_to)
+//   2. integrator.advance_positions (free particles), with the displacement check
+//   3. neighbour update: if needed, wrap into the periodic box, detach history -> (re-sort) ->
+//      build -> attach history
+//   4. forces: gravity, pair loop over the half list (blocks, optionally threaded), analytic
 //      walls, wall loads, instability guard, observer's add_forces
-//   6. integrator.advance_velocities; time += dt; NaN guard
+//   5. integrator.advance_velocities; time += dt; NaN guard
+// With threads, 2 to 5 run in one parallel region when no rebuild is due and no observer
+// takes part (advance), else 4 and 5 do.
 // Contact histories are evaluated with the old state and committed once per step.
 #include "asperity/core/error.hpp"
 #include "asperity/core/inline.hpp"
