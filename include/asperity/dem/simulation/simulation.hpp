@@ -467,9 +467,9 @@ private:
             return needs_rebuild();
         }
     }
-    static constexpr bool checks_on_parts = requires(const Integ& integrator, Neighbours& list,
-                                                     ParticleStore& p, const Bnd& boundary,
-                                                     detail::Parts parts, std::size_t k) {
+    static constexpr bool checks_on_parts =
+        requires(const Integ& integrator, Neighbours& list, ParticleStore& p, const Bnd& boundary,
+                 detail::Parts parts, std::size_t k) {
         list.outdated(p);
         list.moved_beyond(p, boundary, k, k);
         integrator.advance_positions(p, 1.0, parts, detail::NoPartHook{});
@@ -496,8 +496,8 @@ private:
                                         particles_.total_count()); // ghosts
     }
 
-    static constexpr bool kicks_on_parts = requires(const Integ& integrator, ParticleStore& p,
-                                                    detail::Parts parts) {
+    static constexpr bool kicks_on_parts =
+        requires(const Integ& integrator, ParticleStore& p, detail::Parts parts) {
         integrator.advance_velocities(p, 1.0, parts, detail::NoPartHook{});
     };
     // The NaN guard's sums (check_finite) ride along on each part's thread where the integrator
@@ -708,17 +708,18 @@ private:
         o.on_contact(std::declval<ContactRecord<result>>());
     };
     template <class Observer>
-    static constexpr bool adds_forces =
-        requires(Observer& o, ParticleStore& p) { o.add_forces(p, 0.0); };
+    static constexpr bool adds_forces = requires(Observer& o, ParticleStore& p) {
+        o.add_forces(p, 0.0);
+    };
     // Whether the velocities can be advanced on the force region's threads, each kicking the
     // particles it has just reduced: nothing may come between (an observer's add_forces).
     template <ForcePass P, class Observer>
-    static constexpr bool kick_in_force_pass = P.kick && kicks_on_parts && !adds_forces<Observer>;
+    static constexpr bool kick_in_force_pass = (P.kick && kicks_on_parts) && !adds_forces<Observer>;
     // Whether a whole step, drift to kick, can run in one parallel region.
     template <class Observer>
-    static constexpr bool one_region_steps = detail::has_openmp && checks_on_parts &&
-                                             kicks_on_parts && !observes_contacts<Observer> &&
-                                             !adds_forces<Observer>;
+    static constexpr bool
+        one_region_steps = (detail::has_openmp && checks_on_parts) && kicks_on_parts &&
+                           !observes_contacts<Observer> && !adds_forces<Observer>;
 
     // The drift, the neighbour update, the forces and the velocities of a step. With threads
     // and nothing serial between them (no rebuild due, no observer) they run in one parallel
