@@ -623,9 +623,13 @@ private:
     // row also costs 5 for its particle's share of the per-particle passes, which run on the
     // same parts (kick, drift, reset, guard: ~25 cycles, against ~100-150 for a contact): in a
     // gas, with few contacts, those passes dominate and would otherwise be split unevenly
-    // (2 threads, 30 600 gas: +3..10 %; beds unchanged). Judged at
-    // the positions of the build (restore_layout calls this before it puts the current positions
-    // back), so a restart gets the saved run's partition.
+    // (2 threads, 30 600 gas: +3..10 %; beds unchanged). A particle's contact with a surface
+    // wall costs 45: the wall pass of the block that owns the row visits it, scalar, with its
+    // history lookup and commit (the 3 400 bed's ~100 floor contacts are all in the bottom
+    // block: unweighted, its thread did 4.6 % more work than the other, measured with both
+    // threads on one core; -1.3 % with the weight). Judged at the positions of the build
+    // (restore_layout calls this before it puts the current positions back), so a restart gets
+    // the saved run's partition.
     void partition_blocks() {
         const HalfPairList& list = neighbours_.pairs();
         const std::size_t nb = config_.threads;
@@ -661,7 +665,8 @@ private:
     // row_cost_[i] for every row, split over the current parts (a flowing system rebuilds
     // every few hundred steps; each row's cost is independent of the split).
     void measure_row_costs() {
-        constexpr double in_range_weight = 20.0, through_face_weight = 20.0, row_weight = 5.0;
+        constexpr double in_range_weight = 20.0, through_face_weight = 20.0, row_weight = 5.0,
+                         wall_contact_weight = 45.0;
         const HalfPairList& list = neighbours_.pairs();
         row_cost_.resize(list.rows());
         const auto x = particles_.positions();
@@ -671,7 +676,7 @@ private:
         detail::for_each_part(
             parts_, list.rows(), [&](std::size_t, std::size_t begin, std::size_t end) {
                 for (std::size_t i = begin; i < end; ++i) {
-                    double cost = row_weight;
+                    double cost = row_weight + wall_contact_weight * surface_wall_contacts(i);
                     const bool near_face = boundary_.near_face(x[i], margin);
                     for (const std::uint32_t j : list.row(i)) {
                         const double cut = radius[i] + radius[j] + cutoff_.range(type[i], type[j]);
@@ -684,6 +689,30 @@ private:
                     row_cost_[i] = cost;
                 }
             });
+    }
+
+    // The points where row i's particle, if free, is within interaction range of a surface wall.
+    [[nodiscard]] double surface_wall_contacts(std::size_t i) const {
+        double count = 0.0;
+        if constexpr (has_surface_walls) {
+            if (i >= particles_.owned_count() || !particles_.is_free(i))
+                return 0.0;
+            std::apply(
+                [&](const auto&... walls) {
+                    (
+                        [&](const auto& wall) {
+                            if constexpr (SurfaceWall<std::decay_t<decltype(wall)>>)
+                                wall.for_each_contact(
+                                    particles_.position(i),
+                                    particles_.radius(i) +
+                                        cutoff_.range(particles_.type(i), wall.type()),
+                                    [&](const WallContactPoint&) { count += 1.0; });
+                        }(walls),
+                        ...);
+                },
+                walls_);
+        }
+        return count;
     }
 
     // The partners of the block's rows outside them, ascending, and its spill buffers.
