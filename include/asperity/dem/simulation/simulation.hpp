@@ -693,7 +693,7 @@ private:
 
     // The points where row i's particle, if free, is within interaction range of a surface wall.
     [[nodiscard]] double surface_wall_contacts(std::size_t i) const {
-        double count = 0.0;
+        std::size_t count = 0;
         if constexpr (has_surface_walls) {
             if (i >= particles_.owned_count() || !particles_.is_free(i))
                 return 0.0;
@@ -702,17 +702,13 @@ private:
                     (
                         [&](const auto& wall) {
                             if constexpr (SurfaceWall<std::decay_t<decltype(wall)>>)
-                                wall.for_each_contact(
-                                    particles_.position(i),
-                                    particles_.radius(i) +
-                                        cutoff_.range(particles_.type(i), wall.type()),
-                                    [&](const WallContactPoint&) { count += 1.0; });
+                                count += wall_points_near(wall, static_cast<Index>(i), 0.0);
                         }(walls),
                         ...);
                 },
                 walls_);
         }
-        return count;
+        return static_cast<double>(count);
     }
 
     // The partners of the block's rows outside them, ascending, and its spill buffers.
@@ -1397,20 +1393,22 @@ private:
     template <class W>
     void find_wall_candidates(const W& wall, double margin, WallCandidates& c) {
         c.near.clear();
-        const std::uint32_t t_w = wall.type();
-        for (Index i = 0; i < particles_.owned_count(); ++i) {
-            if (!particles_.is_free(i))
-                continue;
-            const double reach =
-                particles_.radius(i) + cutoff_.range(particles_.type(i), t_w) + margin;
-            bool near = false;
-            wall.for_each_contact(particles_.position(i), reach,
-                                  [&](const WallContactPoint&) { near = true; });
-            if (near)
+        for (Index i = 0; i < particles_.owned_count(); ++i)
+            if (particles_.is_free(i) && wall_points_near(wall, i, margin) > 0)
                 c.near.push_back(i);
-        }
         c.wall_time = wall_time_;
         c.valid = true;
+    }
+
+    // The points of the wall within interaction range + margin [m] of particle i.
+    template <class W>
+    [[nodiscard]] std::size_t wall_points_near(const W& wall, Index i, double margin) const {
+        std::size_t count = 0;
+        wall.for_each_contact(particles_.position(i),
+                              particles_.radius(i) +
+                                  cutoff_.range(particles_.type(i), wall.type()) + margin,
+                              [&](const WallContactPoint&) { ++count; });
+        return count;
     }
 
     void measure_particle_walls() {
