@@ -2,6 +2,7 @@
 //   bed --n 3400 --steps 20000 --settle            pour and settle N spheres, then time S steps
 //   bed --data settled_bed_3400.data --steps 20000 time a bed settled elsewhere (LAMMPS)
 //   bed --gas --n 3400 --steps 20000               flowing case: granular gas, phi = 0.3
+//   bed --data F --threads 2 --steps 500 --compare-threads 100   1 against 2 threads, alternating
 // Model (identical to benchmarks/peers/in.bed): d = 1.2 mm, rho = 7900 kg/m^3, Hertz
 // K_n = 3.44e9 N m^-3/2 and viscoelastic K_d = 380 N s m^-3/2 for two equal spheres, history
 // spring k_t = 4.34e5 N/m, mu = 0.5, gravity, periodic in x and y, flat wall at zlo with
@@ -210,12 +211,77 @@ Metrics time_steps(Sim& sim, std::size_t steps, bool progress) {
     return m;
 }
 
+// One thread against `threads` threads on two copies of one system, in alternating rounds of
+// `steps` steps each (1 first in even rounds, `threads` first in odd ones), after 1000 warm-up
+// steps of each. On a shared host whose speed moves within seconds, separate runs minutes apart
+// compare badly; two rounds a fraction of a second apart see the same host. The speed-up is the
+// median of the rounds' ratios. The one-thread copy runs on the calling thread: pin it (e.g.
+// OMP_PROC_BIND=true OMP_PLACES=cores) to compare the same core in every round.
+struct Scaling {
+    double one_thread = 0, threads = 0;  // particle-steps/s over all rounds
+    double median = 0, min = 0, max = 0; // per-round ratio threads / one thread
+};
+
+template <class Make>
+Scaling compare_threads(const Make& make, std::size_t threads, std::size_t steps,
+                        std::size_t rounds, bool progress) {
+    auto one = make(1);
+    auto many = make(threads);
+    one.run(1000);
+    many.run(1000);
+    const auto seconds = [steps](auto& sim) {
+        const auto start = std::chrono::steady_clock::now();
+        sim.run(steps);
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    std::vector<double> ratios;
+    double one_total = 0, many_total = 0;
+    examples::ProgressLine line("alternating", static_cast<double>(rounds), progress);
+    for (std::size_t r = 0; r < rounds; ++r) {
+        double t_one = 0, t_many = 0;
+        if (r % 2 == 0) {
+            t_one = seconds(one);
+            t_many = seconds(many);
+        } else {
+            t_many = seconds(many);
+            t_one = seconds(one);
+        }
+        one_total += t_one;
+        many_total += t_many;
+        ratios.push_back(t_one / t_many);
+        line.update(static_cast<double>(r + 1));
+    }
+    std::ranges::sort(ratios);
+    const std::size_t h = rounds / 2;
+    const double n_steps = static_cast<double>(one.particles().owned_count()) *
+                           static_cast<double>(steps) * static_cast<double>(rounds);
+    return {n_steps / one_total, n_steps / many_total,
+            rounds % 2 ? ratios[h] : 0.5 * (ratios[h - 1] + ratios[h]), ratios.front(),
+            ratios.back()};
+}
+
+int print_scaling(const Scaling& s, std::size_t n, std::size_t steps, std::size_t threads,
+                  std::size_t rounds, bool json) {
+    nlohmann::json out;
+    out["particle_steps_per_second"] = s.threads;
+    out["one_thread_particle_steps_per_second"] = s.one_thread;
+    out["speedup_median"] = s.median;
+    out["speedup_min"] = s.min;
+    out["speedup_max"] = s.max;
+    out["n"] = n;
+    out["steps"] = steps;
+    out["rounds"] = rounds;
+    out["threads"] = threads;
+    std::cout << (json ? out.dump() : out.dump(2)) << std::endl;
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"Settled-bed benchmark (issue 3): time the Hertz + viscoelastic + history "
                  "spring bed of 1.2 mm steel spheres"};
-    std::size_t n = 3400, steps = 20000, threads = 1;
+    std::size_t n = 3400, steps = 20000, threads = 1, rounds = 0;
     int replicate = 1;
     bool settle = false, gas = false, json = false;
     double mu = 0.5;
@@ -234,12 +300,19 @@ int main(int argc, char** argv) {
     app.add_option("--seed", seed, "insertion seed (mt19937_64)");
     app.add_option("--write-data", write_data,
                    "write the initial configuration as a LAMMPS data file (for the peer run)");
+    app.add_option("--compare-threads", rounds,
+                   "time 1 and --threads threads on two copies, alternating this many rounds of "
+                   "--steps steps each; prints both speeds and the median per-round speed-up");
     app.add_flag("--json", json, "print one JSON line of results on stdout");
     settle_flag->excludes(data_option)->excludes(gas_flag);
     gas_flag->excludes(data_option);
     CLI11_PARSE(app, argc, argv);
     if (!settle && !gas && data_file.empty()) {
         std::cerr << "bed: give --settle, --gas or --data FILE (see --help)\n";
+        return 2;
+    }
+    if (rounds > 0 && steps == 0) {
+        std::cerr << "bed: --compare-threads needs --steps > 0 (the steps of each round)\n";
         return 2;
     }
     const bool progress = true;
@@ -269,11 +342,17 @@ int main(int argc, char** argv) {
             if (!write_data.empty())
                 io::write_lammps_data(
                     write_data, io::LammpsData::from(store, Vec3::Zero(), Vec3::Constant(side)));
-            GasSimulation sim(
-                std::move(store), bed_params(mu, 1.0),
-                bed_config(dt, threads, k_n * std::sqrt(2.0), store, false),
-                Periodic<Axis::x, Axis::y, Axis::z>(Vec3::Zero(), Vec3::Constant(side)),
-                VerletList(skin));
+            const auto make = [&](std::size_t t) {
+                return GasSimulation(
+                    ParticleStore(store), bed_params(mu, 1.0),
+                    bed_config(dt, t, k_n * std::sqrt(2.0), store, false),
+                    Periodic<Axis::x, Axis::y, Axis::z>(Vec3::Zero(), Vec3::Constant(side)),
+                    VerletList(skin));
+            };
+            if (rounds > 0)
+                return print_scaling(compare_threads(make, threads, steps, rounds, progress),
+                                     store.owned_count(), steps, threads, rounds, json);
+            GasSimulation sim = make(threads);
             m = time_steps(sim, steps, progress);
             count = sim.particles().owned_count();
             m.solid_fraction = 0.3;
@@ -292,11 +371,16 @@ int main(int argc, char** argv) {
             }
             if (!write_data.empty())
                 io::write_lammps_data(write_data, io::LammpsData::from(store, box.lo, box.hi));
-            const SimulationConfig config =
-                bed_config(dt, threads, k_n * std::sqrt(2.0), store, true);
-            BedSimulation sim(std::move(store), bed_params(mu, 1.0), config,
-                              Periodic<Axis::x, Axis::y>(box.lo, box.hi), VerletList(skin),
-                              PlaneWall(box.lo, Vec3::UnitZ(), 1));
+            const auto make = [&](std::size_t t) {
+                return BedSimulation(ParticleStore(store), bed_params(mu, 1.0),
+                                     bed_config(dt, t, k_n * std::sqrt(2.0), store, true),
+                                     Periodic<Axis::x, Axis::y>(box.lo, box.hi), VerletList(skin),
+                                     PlaneWall(box.lo, Vec3::UnitZ(), 1));
+            };
+            if (rounds > 0)
+                return print_scaling(compare_threads(make, threads, steps, rounds, progress),
+                                     store.owned_count(), steps, threads, rounds, json);
+            BedSimulation sim = make(threads);
             m = time_steps(sim, steps, progress);
             const ParticleStore& p = sim.particles();
             count = p.owned_count();

@@ -36,3 +36,27 @@ if(NOT rate GREATER 0 OR NOT contacts GREATER 0.5 OR NOT threads EQUAL 2)
   message(FATAL_ERROR "unexpected timing results: ${timed}")
 endif()
 message(STATUS "bed: ${timed}")
+
+# --compare-threads: both speeds, and the median per-round speed-up within its range.
+execute_process(COMMAND ${EXE} --data ${data} --steps 50 --threads 2 --compare-threads 3 --json
+                OUTPUT_VARIABLE scaling RESULT_VARIABLE rc ERROR_QUIET)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "bed --compare-threads failed (${rc}): ${scaling}")
+endif()
+foreach(key particle_steps_per_second one_thread_particle_steps_per_second speedup_median
+            speedup_min speedup_max rounds)
+  string(JSON ${key} ERROR_VARIABLE missing GET "${scaling}" ${key})
+  if(missing)
+    message(FATAL_ERROR "key ${key} missing: ${scaling}")
+  endif()
+endforeach()
+if(NOT particle_steps_per_second GREATER 0 OR NOT one_thread_particle_steps_per_second GREATER 0
+   OR speedup_median LESS speedup_min OR speedup_median GREATER speedup_max OR NOT rounds EQUAL 3)
+  message(FATAL_ERROR "unexpected --compare-threads results: ${scaling}")
+endif()
+execute_process(COMMAND ${EXE} --data ${data} --steps 0 --compare-threads 3 --json
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+if(NOT rc EQUAL 2)
+  message(FATAL_ERROR "bed --compare-threads with --steps 0 must be refused (exit 2), got ${rc}")
+endif()
+message(STATUS "bed --compare-threads: ${scaling}")
