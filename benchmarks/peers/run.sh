@@ -11,6 +11,8 @@
 #                STEPS_3400=20000 STEPS_30600=2000 STEPS_275400=300 STEPS_GAS=2000
 #                CPU=<last core> (every 1-thread run of both codes is pinned to it)
 #                REPS=1 (each case this many times, the two codes alternating; medians shown)
+#                ROUNDS=40 (bed --compare-threads rounds per size, of STEPS_N / 20 steps each;
+#                           0: none)
 #
 # Pinned, because the cores of a VM need not be equal: on the 2-core VM of the README, core 0
 # ran both codes 26-38 % slower than core 1 (same binary, `taskset`), so an unpinned one-thread
@@ -20,7 +22,10 @@
 # 275 400 = the 30 600 bed replicated 3 x 3 (LAMMPS `replicate 3 3 1`, bed --replicate 3).
 # LAMMPS 2 "threads" = 2 MPI ranks (Debian's build has no OPENMP package); asperity 2 threads
 # = 2 OpenMP threads of the force loop. Peak RSS is measured on the 1-thread runs only.
-# Needs an idle machine: the load (uptime) is printed before and after.
+# Needs an idle machine: the load (uptime) is printed before and after. On a shared host whose
+# speed moves within seconds, a 2-thread row and a 1-thread row taken a minute apart compare
+# badly: after each size, `bed --compare-threads` alternates 1 and 2 threads on two copies of
+# the bed in one process (1 thread on core CPU) and prints the median per-round speed-up.
 set -euo pipefail
 bed=$(readlink -f "$1")
 data=$(readlink -f "$2")
@@ -31,6 +36,7 @@ lmp=${LMP:-lmp}
 threads=${THREADS:-"1 2"}
 cpu=${CPU:-$(($(nproc) - 1))}
 reps=${REPS:-1}
+rounds=${ROUNDS:-40}
 sizes=${SIZES:-"3400 30600 275400"}
 declare -A steps=([3400]=${STEPS_3400:-20000} [30600]=${STEPS_30600:-2000}
                   [275400]=${STEPS_275400:-300})
@@ -130,6 +136,15 @@ for n in $sizes; do
         printf "%-8s %-8s %7s %14s %14s %7s %11s %12s %12s\n" bed "$n" "$t" "$a" "$l" "$ratio" \
             "$lo-$hi" "$ra" "$rl"
     done
+    if [ "$rounds" -gt 0 ]; then
+        places="{$cpu}"
+        for c in $(seq 0 $(($(nproc) - 1))); do [ "$c" = "$cpu" ] || places+=",{$c}"; done
+        OMP_PROC_BIND=true OMP_PLACES="$places" "$bed" --data "$file" --replicate "$rep" \
+            --threads 2 --steps $((s / 20)) --compare-threads "$rounds" --json 2> /dev/null |
+            python3 -c 'import json, sys; r = json.loads(sys.stdin.readline())
+print("  2 threads / 1 thread, %d alternating rounds of %d steps in one process: median %.2f (%.2f-%.2f)"
+      % (r["rounds"], r["steps"], r["speedup_median"], r["speedup_min"], r["speedup_max"]))'
+    fi
     calibrate "after N = $n" # a 2-thread row waits for the slower core: was there one?
 done
 

@@ -223,10 +223,10 @@ struct Scaling {
 };
 
 template <class Make>
-Scaling compare_threads(const Make& make, std::size_t threads, std::size_t steps,
-                        std::size_t rounds, bool progress) {
-    auto one = make(1);
-    auto many = make(threads);
+Scaling compare_threads(const Make& make, const ParticleStore& store, std::size_t threads,
+                        std::size_t steps, std::size_t rounds, bool progress) {
+    auto one = make(1, store);
+    auto many = make(threads, store);
     one.run(1000);
     many.run(1000);
     const auto seconds = [steps](auto& sim) {
@@ -342,17 +342,17 @@ int main(int argc, char** argv) {
             if (!write_data.empty())
                 io::write_lammps_data(
                     write_data, io::LammpsData::from(store, Vec3::Zero(), Vec3::Constant(side)));
-            const auto make = [&](std::size_t t) {
+            const auto make = [&](std::size_t t, ParticleStore p) {
+                const SimulationConfig config = bed_config(dt, t, k_n * std::sqrt(2.0), p, false);
                 return GasSimulation(
-                    ParticleStore(store), bed_params(mu, 1.0),
-                    bed_config(dt, t, k_n * std::sqrt(2.0), store, false),
+                    std::move(p), bed_params(mu, 1.0), config,
                     Periodic<Axis::x, Axis::y, Axis::z>(Vec3::Zero(), Vec3::Constant(side)),
                     VerletList(skin));
             };
             if (rounds > 0)
-                return print_scaling(compare_threads(make, threads, steps, rounds, progress),
+                return print_scaling(compare_threads(make, store, threads, steps, rounds, progress),
                                      store.owned_count(), steps, threads, rounds, json);
-            GasSimulation sim = make(threads);
+            GasSimulation sim = make(threads, std::move(store));
             m = time_steps(sim, steps, progress);
             count = sim.particles().owned_count();
             m.solid_fraction = 0.3;
@@ -371,16 +371,16 @@ int main(int argc, char** argv) {
             }
             if (!write_data.empty())
                 io::write_lammps_data(write_data, io::LammpsData::from(store, box.lo, box.hi));
-            const auto make = [&](std::size_t t) {
-                return BedSimulation(ParticleStore(store), bed_params(mu, 1.0),
-                                     bed_config(dt, t, k_n * std::sqrt(2.0), store, true),
+            const auto make = [&](std::size_t t, ParticleStore p) {
+                const SimulationConfig config = bed_config(dt, t, k_n * std::sqrt(2.0), p, true);
+                return BedSimulation(std::move(p), bed_params(mu, 1.0), config,
                                      Periodic<Axis::x, Axis::y>(box.lo, box.hi), VerletList(skin),
                                      PlaneWall(box.lo, Vec3::UnitZ(), 1));
             };
             if (rounds > 0)
-                return print_scaling(compare_threads(make, threads, steps, rounds, progress),
+                return print_scaling(compare_threads(make, store, threads, steps, rounds, progress),
                                      store.owned_count(), steps, threads, rounds, json);
-            BedSimulation sim = make(threads);
+            BedSimulation sim = make(threads, std::move(store));
             m = time_steps(sim, steps, progress);
             const ParticleStore& p = sim.particles();
             count = p.owned_count();
