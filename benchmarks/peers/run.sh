@@ -25,7 +25,10 @@
 # Needs an idle machine: the load (uptime) is printed before and after. On a shared host whose
 # speed moves within seconds, a 2-thread row and a 1-thread row taken a minute apart compare
 # badly: after each size, `bed --compare-threads` alternates 1 and 2 threads on two copies of
-# the bed in one process (1 thread on core CPU) and prints the median per-round speed-up.
+# the bed in one process (1 thread on core CPU) and prints the median per-round speed-up. Its
+# idle OpenMP thread spins (OMP_WAIT_POLICY=active) during the 1-thread rounds: a vCPU that
+# halts loses its core to the host's other tenants and comes back slow (on the 2-core VM of the
+# README, 3 400 bed: median speed-up 1.45-1.52 with passive waiting, 1.53-1.91 with active).
 set -euo pipefail
 bed=$(readlink -f "$1")
 data=$(readlink -f "$2")
@@ -139,7 +142,7 @@ for n in $sizes; do
     if [ "$rounds" -gt 0 ]; then
         places="{$cpu}"
         for c in $(seq 0 $(($(nproc) - 1))); do [ "$c" = "$cpu" ] || places+=",{$c}"; done
-        OMP_PROC_BIND=true OMP_PLACES="$places" "$bed" --data "$file" --replicate "$rep" \
+        OMP_WAIT_POLICY=active OMP_PROC_BIND=true OMP_PLACES="$places" "$bed" --data "$file" --replicate "$rep" \
             --threads 2 --steps $((s / 20)) --compare-threads "$rounds" --json 2> /dev/null |
             python3 -c 'import json, sys; r = json.loads(sys.stdin.readline())
 print("  2 threads / 1 thread, %d alternating rounds of %d steps in one process: median %.2f (%.2f-%.2f)"
