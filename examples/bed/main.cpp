@@ -217,8 +217,8 @@ Metrics time_steps(Sim& sim, std::size_t steps, bool progress) {
 // compare badly; two rounds a fraction of a second apart see the same host. The speed-up is the
 // median of the rounds' ratios. The one-thread copy runs on the calling thread: pin it (e.g.
 // OMP_PROC_BIND=true OMP_PLACES=cores) to compare the same core in every round. On a VM, let the
-// idle thread spin through the one-thread rounds (OMP_WAIT_POLICY=active): a halted vCPU loses
-// its core to the host's other tenants, and the next multi-thread round waits for it.
+// idle thread spin through the one-thread rounds (OMP_WAIT_POLICY=active): on the README's VM
+// the multi-thread round after a halted vCPU ran slow (README, Performance).
 struct Scaling {
     double one_thread = 0, threads = 0;  // particle-steps/s over all rounds
     double median = 0, min = 0, max = 0; // per-round ratio threads / one thread
