@@ -28,7 +28,7 @@
 # the bed in one process (1 thread on core CPU) and prints the median per-round speed-up. Its
 # idle OpenMP thread spins (OMP_WAIT_POLICY=active) during the 1-thread rounds: a vCPU that
 # halted comes back slow (on the 2-core VM of the README, 3 400 bed: median speed-up 1.45-1.52
-# with passive waiting, 1.53-1.91 with active; presumably the host lends its core meanwhile).
+# with passive waiting, 1.41-1.91 with active; presumably the host lends its core meanwhile).
 set -euo pipefail
 bed=$(readlink -f "$1")
 data=$(readlink -f "$2")
