@@ -218,15 +218,11 @@ Metrics time_steps(Sim& sim, std::size_t steps, bool progress) {
 // median of the rounds' ratios. The one-thread copy runs on the calling thread: pin it (e.g.
 // OMP_PROC_BIND=true OMP_PLACES=cores) to compare the same core in every round. On a VM, let the
 // idle thread spin through the one-thread rounds (OMP_WAIT_POLICY=active): on the README's VM
-// the multi-thread round after a halted vCPU ran slow (README, Performance).
-struct Scaling {
-    double one_thread = 0, threads = 0;  // particle-steps/s over all rounds
-    double median = 0, min = 0, max = 0; // per-round ratio threads / one thread
-};
-
+// the multi-thread round after a halted vCPU ran slow (README, Performance). Returns the JSON
+// results: both speeds (particle-steps/s over all rounds) and the per-round speed-up.
 template <class Make>
-Scaling compare_threads(const Make& make, const ParticleStore& store, std::size_t threads,
-                        std::size_t steps, std::size_t rounds, bool progress) {
+nlohmann::json compare_threads(const Make& make, const ParticleStore& store, std::size_t threads,
+                               std::size_t steps, std::size_t rounds, bool progress) {
     auto one = make(1, store);
     auto many = make(threads, store);
     one.run(1000);
@@ -255,25 +251,24 @@ Scaling compare_threads(const Make& make, const ParticleStore& store, std::size_
     }
     std::ranges::sort(ratios);
     const std::size_t h = rounds / 2;
-    const double n_steps = static_cast<double>(one.particles().owned_count()) *
-                           static_cast<double>(steps) * static_cast<double>(rounds);
-    return {n_steps / one_total, n_steps / many_total,
-            rounds % 2 ? ratios[h] : 0.5 * (ratios[h - 1] + ratios[h]), ratios.front(),
-            ratios.back()};
-}
-
-int print_scaling(const Scaling& s, std::size_t n, std::size_t steps, std::size_t threads,
-                  std::size_t rounds, bool json) {
+    const std::size_t n = one.particles().owned_count();
+    const double n_steps =
+        static_cast<double>(n) * static_cast<double>(steps) * static_cast<double>(rounds);
     nlohmann::json out;
-    out["particle_steps_per_second"] = s.threads;
-    out["one_thread_particle_steps_per_second"] = s.one_thread;
-    out["speedup_median"] = s.median;
-    out["speedup_min"] = s.min;
-    out["speedup_max"] = s.max;
+    out["particle_steps_per_second"] = n_steps / many_total;
+    out["one_thread_particle_steps_per_second"] = n_steps / one_total;
+    out["speedup_median"] = rounds % 2 ? ratios[h] : 0.5 * (ratios[h - 1] + ratios[h]);
+    out["speedup_min"] = ratios.front();
+    out["speedup_max"] = ratios.back();
     out["n"] = n;
     out["steps"] = steps;
     out["rounds"] = rounds;
     out["threads"] = threads;
+    return out;
+}
+
+// The results: one line with --json, else indented.
+int print_results(const nlohmann::json& out, bool json) {
     std::cout << (json ? out.dump() : out.dump(2)) << std::endl;
     return 0;
 }
@@ -352,8 +347,8 @@ int main(int argc, char** argv) {
                     VerletList(skin));
             };
             if (rounds > 0)
-                return print_scaling(compare_threads(make, store, threads, steps, rounds, progress),
-                                     store.owned_count(), steps, threads, rounds, json);
+                return print_results(compare_threads(make, store, threads, steps, rounds, progress),
+                                     json);
             GasSimulation sim = make(threads, std::move(store));
             m = time_steps(sim, steps, progress);
             count = sim.particles().owned_count();
@@ -380,8 +375,8 @@ int main(int argc, char** argv) {
                                      PlaneWall(box.lo, Vec3::UnitZ(), 1));
             };
             if (rounds > 0)
-                return print_scaling(compare_threads(make, store, threads, steps, rounds, progress),
-                                     store.owned_count(), steps, threads, rounds, json);
+                return print_results(compare_threads(make, store, threads, steps, rounds, progress),
+                                     json);
             BedSimulation sim = make(threads, std::move(store));
             m = time_steps(sim, steps, progress);
             const ParticleStore& p = sim.particles();
@@ -407,10 +402,7 @@ int main(int argc, char** argv) {
         out["n"] = count;
         out["steps"] = steps;
         out["threads"] = threads;
-        if (json)
-            std::cout << out.dump() << std::endl;
-        else
-            std::cout << out.dump(2) << std::endl;
+        print_results(out, json);
     } catch (const std::exception& e) {
         std::cerr << "bed: " << e.what() << '\n';
         return 1;
