@@ -101,7 +101,7 @@ static_assert(!SwappableState<std::array<double, 3>>);
 TEST_CASE("Thornton-Yin's swap negates the displacement, keeps the scalars, and undoes itself") {
     const ThorntonYin::state s{{1.0, -2.0, 3.0}, 4.5, true};
     const ThorntonYin::state t = swapped(s);
-    CHECK(t.displacement == detail::StoredVector{-1.0, 2.0, -3.0});
+    CHECK(t.displacement == StoredVec3{-1.0, 2.0, -3.0});
     CHECK(t.previous_force == 4.5);
     CHECK(t.peeled);
     CHECK(swapped(t).displacement == s.displacement);

@@ -25,8 +25,8 @@ struct EpsdRolling {
     /// angle: elastic rolling angle theta_r [rad] of i relative to j, in the tangent plane;
     /// flips sign when i and j swap.
     struct state {
-        detail::StoredVector angle{};
-        [[nodiscard]] state swapped() const noexcept { return {detail::negated(angle)}; }
+        StoredVec3 angle{};
+        [[nodiscard]] state swapped() const noexcept { return {negated(angle)}; }
     };
 
     /// mu_r >= 0, k_t > 0 [N/m], C_r >= 0 [N m s/rad].
@@ -45,11 +45,11 @@ struct EpsdRolling {
         const double r_eff = g.effective_radius;
         const Vec3 w = detail::rolling_angular_velocity(g);
         const Vec3 advanced =
-            detail::rotate_into_tangent_plane(detail::load(s.angle), g.normal) + w * g.dt;
+            detail::rotate_into_tangent_plane(to_vec3(s.angle), g.normal) + w * g.dt;
         const auto step = detail::coulomb_spring_step(
             advanced, w, p.tangential_stiffness * r_eff * r_eff, p.viscous_damping,
             detail::coulomb_limit(p.rolling_friction * r_eff, friction_load), g.dt);
-        s.angle = detail::store(step.displacement);
+        s.angle = to_stored(step.displacement);
         return {step.force, step.elastic_energy, step.dissipated};
     }
 };

@@ -22,8 +22,8 @@ struct HistorySpring {
     };
     /// displacement: s [m] of i relative to j, in the tangent plane; flips sign when i, j swap.
     struct state {
-        detail::StoredVector displacement{};
-        [[nodiscard]] state swapped() const noexcept { return {detail::negated(displacement)}; }
+        StoredVec3 displacement{};
+        [[nodiscard]] state swapped() const noexcept { return {negated(displacement)}; }
     };
 
     /// K_t [N/m] > 0 and mu >= 0.

@@ -34,7 +34,7 @@ struct MindlinBase {
     /// swap. contact_radius: a [m] of the step that stored it (the energy |F|^2 / (2 K_t a), and
     /// MindlinRescale's unloading correction); kept by a swap.
     struct state {
-        StoredVector force{};
+        StoredVec3 force{};
         double contact_radius = 0.0;
         [[nodiscard]] state swapped() const noexcept { return {negated(force), contact_radius}; }
     };
@@ -73,7 +73,7 @@ struct IncrementalMindlin : MindlinBase {
         const double a_old = s.contact_radius;
         const double k = p.stiffness * a;
         const double k_old = p.stiffness * a_old;
-        const Vec3 stored = load(s.force);
+        const Vec3 stored = to_vec3(s.force);
         Vec3 carried = rotate_into_tangent_plane(stored, g.normal);
         if (U == Unloading::rescale && a < a_old)
             carried *= a / a_old;
@@ -82,7 +82,7 @@ struct IncrementalMindlin : MindlinBase {
         const auto step = limited_elastic_step<History::force>(
             Vec3(carried - (k * g.dt) * g.sliding_velocity), g.sliding_velocity, k,
             tangential_damping, coulomb_limit(p.friction_coefficient, friction_load), g.dt);
-        s.force = store(step.displacement);
+        s.force = to_stored(step.displacement);
         s.contact_radius = a;
         return {step.force, step.elastic_energy, step.dissipated + std::max(before - after, 0.0),
                 step.at_limit};

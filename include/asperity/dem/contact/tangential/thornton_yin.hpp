@@ -57,11 +57,11 @@ struct ThorntonYin {
     /// swap); previous_force: |T| [N] of the last step's spring (swap-invariant); peeled: peeling
     /// complete (swap-invariant).
     struct state {
-        detail::StoredVector displacement{};
+        StoredVec3 displacement{};
         double previous_force = 0.0;
         bool peeled = false;
         [[nodiscard]] state swapped() const noexcept {
-            return {detail::negated(displacement), previous_force, peeled};
+            return {negated(displacement), previous_force, peeled};
         }
     };
 
@@ -102,7 +102,7 @@ struct ThorntonYin {
                 r = detail::limited_tangential_spring(g, advanced, stiffness, tangential_damping,
                                                       std::numeric_limits<double>::infinity(),
                                                       s.displacement);
-                s.previous_force = stiffness * detail::load(s.displacement).norm();
+                s.previous_force = stiffness * to_vec3(s.displacement).norm();
                 return r;
             }
             s.peeled = true;
@@ -111,7 +111,7 @@ struct ThorntonYin {
         const double stiffness = 8.0 * g_star * std::cbrt(radius_factor * equivalent_load);
         r = detail::limited_tangential_spring(g, advanced, stiffness, tangential_damping,
                                               sliding_force(p, load, pull_off), s.displacement);
-        s.previous_force = stiffness * detail::load(s.displacement).norm();
+        s.previous_force = stiffness * to_vec3(s.displacement).norm();
         return r;
     }
 

@@ -6,6 +6,7 @@
 // EpsdRolling and TwistingSpring, and (keeping the elastic force instead of the displacement)
 // the incremental Mindlin laws; each law only supplies stiffness and limit.
 #include "asperity/core/inline.hpp"
+#include "asperity/core/stored_vector.hpp"
 #include "asperity/core/vector.hpp"
 #include "asperity/dem/contact/geometry.hpp"
 #include "asperity/dem/contact/result.hpp"
@@ -16,20 +17,6 @@
 #include <type_traits>
 
 namespace asperity::dem::detail {
-
-/// Vector history in a contact state: Eigen's Vec3 is not trivially copyable, which the state
-/// of every law must be (concepts.hpp), so states store plain x, y, z.
-using StoredVector = std::array<double, 3>;
-[[nodiscard]] ASPERITY_HOT_INLINE Vec3 load(const StoredVector& v) noexcept {
-    return {v[0], v[1], v[2]};
-}
-[[nodiscard]] ASPERITY_HOT_INLINE StoredVector store(const Vec3& v) noexcept {
-    return {v.x(), v.y(), v.z()};
-}
-/// -v: a vector of i relative to j seen from j (the states' swapped()).
-[[nodiscard]] constexpr StoredVector negated(const StoredVector& v) noexcept {
-    return {-v[0], -v[1], -v[2]};
-}
 
 /// The stored tangential vector `s` rotated into the plane normal to `n`, magnitude preserved:
 /// when the contact normal turns, the spring turns with it instead of losing its normal part.
@@ -158,9 +145,9 @@ advanced_displacement(const lanes::VecOf<R>& s, const ContactGeometryT<R>& g) no
     using V = lanes::VecOf<R>;
     return V(rotate_into_tangent_plane(s, g.normal) + g.sliding_velocity * R(g.dt));
 }
-[[nodiscard]] ASPERITY_HOT_INLINE Vec3 advanced_displacement(const StoredVector& s,
+[[nodiscard]] ASPERITY_HOT_INLINE Vec3 advanced_displacement(const StoredVec3& s,
                                                              const ContactGeometry& g) noexcept {
-    return advanced_displacement(load(s), g);
+    return advanced_displacement(to_vec3(s), g);
 }
 
 /// A tangential law's spring step: its result, and the new history.
@@ -182,9 +169,9 @@ tangential_spring(const ContactGeometryT<R>& g, const lanes::VecOf<R>& advanced,
 /// The same with the new history written to `displacement`.
 [[nodiscard]] ASPERITY_HOT_INLINE TangentialResult
 limited_tangential_spring(const ContactGeometry& g, const Vec3& advanced, double stiffness,
-                          double damping, double limit, StoredVector& displacement) noexcept {
+                          double damping, double limit, StoredVec3& displacement) noexcept {
     const auto step = tangential_spring(g, advanced, stiffness, damping, limit);
-    displacement = store(step.displacement);
+    displacement = to_stored(step.displacement);
     return step.result;
 }
 
