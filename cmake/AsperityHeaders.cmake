@@ -10,6 +10,7 @@ set(ASPERITY_HEADERS
   asperity/core/number_text.hpp
   asperity/core/parallel.hpp
   asperity/core/section_file.hpp
+  asperity/core/stored_vector.hpp
   asperity/core/type_pair_table.hpp
   asperity/core/vector.hpp
   asperity/dem.hpp
