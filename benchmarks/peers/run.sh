@@ -8,6 +8,11 @@
 #     BED_PEER_EXE  path to the built benchmarks/dem/bed_peer.cpp (build/release/benchmarks/bed_peer)
 #     DATA_DIR  directory with settled_bed_3400.data and settled_bed_30600.data
 #   environment: THREADS="1 2"  SIZES="3400 30600 275400"  FLOW=1 (gas case)  LMP=lmp
+#                NATIVE=1: also a LAMMPS built from Debian's source with -O3 -march=native
+#                          (shared/peers/build-native-lammps.sh, beside DATA_DIR; built once,
+#                          ~10 min), run alternating with the other two on every one-thread
+#                          case (it is a serial build; pair granular has no OpenMP variant)
+#                          (or LMP_NATIVE=<its lmp>)
 #                STEPS_3400=20000 STEPS_30600=2000 STEPS_275400=300 STEPS_GAS=2000
 #                CPU=<last core> (every 1-thread run of both codes is pinned to it)
 #                REPS=1 (each case this many times, the two codes alternating; medians shown)
@@ -36,6 +41,10 @@ out=${3:-$(mktemp -d)}
 mkdir -p "$out"
 here=$(cd "$(dirname "$0")" && pwd)
 lmp=${LMP:-lmp}
+native=${LMP_NATIVE:-}
+if [ -z "$native" ] && [ "${NATIVE:-0}" = 1 ]; then
+    native=$(bash "$(dirname "$data")/peers/build-native-lammps.sh")
+fi
 threads=${THREADS:-"1 2"}
 cpu=${CPU:-$(($(nproc) - 1))}
 reps=${REPS:-1}
@@ -48,15 +57,16 @@ echo "machine: $(uname -n), $(nproc) cores, $(grep -m1 'model name' /proc/cpuinf
 echo "load before: $(uptime)"
 cache=$(dirname "$(dirname "$bed")")/CMakeCache.txt
 echo "asperity: $bed, $(grep -E '^CMAKE_BUILD_TYPE:' "$cache" 2>/dev/null | cut -d= -f2) build, ASPERITY_NATIVE (-march=native) = $(grep -E '^ASPERITY_NATIVE:' "$cache" 2>/dev/null | cut -d= -f2)"
-echo "lammps: $($lmp -h | sed -n 2p)"
+echo "lammps: $lmp, $($lmp -h | sed -n 2p)"
+if [ -n "$native" ]; then echo "native lammps (-O3 -march=native): $native, $($native -h | sed -n 2p)"; fi
 echo "one-thread runs pinned to core $cpu; $reps repetition(s) per case, medians"
 
 # peak resident set size [kB] of a command (its largest process)
 rss() { /usr/bin/time -f '%M' -o "$out/rss.txt" "$@" > "$out/stdout.txt" 2> "$out/stderr.txt"; cat "$out/rss.txt"; }
 
-run_lammps() { # deck data steps threads rep -> particle-steps/s
-    local deck=$1 file=$2 s=$3 t=$4 rep=$5
-    local cmd=("$lmp" -var data "$file" -var steps "$s" -var rep "$rep" -in "$here/$deck" -log none)
+run_lammps() { # deck data steps threads rep [lmp] -> particle-steps/s
+    local deck=$1 file=$2 s=$3 t=$4 rep=$5 exe=${6:-$lmp}
+    local cmd=("$exe" -var data "$file" -var steps "$s" -var rep "$rep" -in "$here/$deck" -log none)
     if [ "$t" -gt 1 ]; then cmd=(mpirun --allow-run-as-root --oversubscribe -np "$t" "${cmd[@]}")
     else cmd=(taskset -c "$cpu" "${cmd[@]}"); fi
     (cd "$out" && "${cmd[@]}") > "$out/lammps.log" 2>&1
@@ -70,11 +80,16 @@ run_bed() { # threads args... -> particle-steps/s (from the JSON line)
     "${pin[@]}" "$bed" "$@" --threads "$t" --json 2> /dev/null | python3 -c 'import json,sys; print("%.4g" % json.loads(sys.stdin.readline())["particle_steps_per_second"])'
 }
 
-# "median(a) median(l) ratio min_ratio max_ratio" of the repetitions "a1 l1 a2 l2 ..."
+# "median(a) median(l) ratio min_ratio max_ratio" of the repetitions "a1 l1 a2 l2 ...", then
+# with NATIVE the same four for the native LAMMPS n of "a1 l1 n1 a2 l2 n2 ..."
 summary() {
     python3 -c 'import sys, statistics as s
-v = [float(x) for x in sys.argv[1:]]; a, l = v[0::2], v[1::2]; r = [x / y for x, y in zip(a, l)]
-print("%.4g %.4g %.2f %.2f %.2f" % (s.median(a), s.median(l), s.median(a) / s.median(l), min(r), max(r)))' "$@"
+k = int(sys.argv[1]); v = [float(x) for x in sys.argv[2:]]; a = v[0::k]
+out = ["%.4g" % s.median(a)]
+for c in range(1, k):
+    l = v[c::k]; r = [x / y for x, y in zip(a, l)]
+    out += ["%.4g" % s.median(l), "%.2f" % (s.median(a) / s.median(l)), "%.2f" % min(r), "%.2f" % max(r)]
+print(" ".join(out))' "$@"
 }
 
 # Each case REPS times, the two codes alternating: threads steps replicas bed_args -- deck data
@@ -87,8 +102,9 @@ compare() {
         local tile=(); if [ "$k" -gt 1 ]; then tile=(--replicate "$k"); fi
         v+=("$(run_bed "$t" "${bed_args[@]}" "${tile[@]}" --steps "$s")"
             "$(run_lammps "$1" "$2" "$s" "$t" "$k")")
+        if [ -n "$native" ] && [ "$t" = 1 ]; then v+=("$(run_lammps "$1" "$2" "$s" 1 "$k" "$native")"); fi
     done
-    summary "${v[@]}"
+    summary "$(if [ -n "$native" ] && [ "$t" = 1 ]; then echo 3; else echo 2; fi)" "${v[@]}"
 }
 
 # The 3 400 bed, 3 000 steps, one thread on each core in turn, then on all cores at once: the
@@ -124,21 +140,25 @@ PY
 rss_bed_empty=$(rss "$bed" --data "$out/empty.data" --steps 0 --json)
 rss_lmp_empty=$(cd "$out" && rss "$lmp" -var data "$out/empty.data" -var steps 0 -var rep 1 -in "$here/in.bed" -log none)
 
-printf "\n%-8s %-8s %7s %14s %14s %7s %11s %12s %12s\n" case N threads asperity_ps/s lammps_ps/s ratio ratio_range asp_B/part lmp_B/part
+printf "\n%-8s %-8s %7s %14s %14s %7s %11s %12s %12s" case N threads asperity_ps/s lammps_ps/s ratio ratio_range asp_B/part lmp_B/part
+if [ -n "$native" ]; then printf " %14s %7s %11s" native_ps/s ratio ratio_range; fi
+echo
 for n in $sizes; do
     file=$data/settled_bed_$n.data rep=1
     if [ "$n" = 275400 ]; then file=$data/settled_bed_30600.data rep=3; fi
     s=${steps[$n]}
     for t in $threads; do
-        read -r a l ratio lo hi < <(compare "$t" "$s" "$rep" --data "$file" -- in.bed "$file")
+        read -r a l ratio lo hi nl nratio nlo nhi < <(compare "$t" "$s" "$rep" --data "$file" -- in.bed "$file")
         ra="-" rl="-"
         if [ "$t" = 1 ]; then
             ra=$(rss "$bed" --data "$file" --replicate "$rep" --steps 0 --json)
             rl=$(cd "$out" && rss "$lmp" -var data "$file" -var steps 0 -var rep "$rep" -in "$here/in.bed" -log none)
             ra=$(( (ra - rss_bed_empty) * 1024 / n )) rl=$(( (rl - rss_lmp_empty) * 1024 / n ))
         fi
-        printf "%-8s %-8s %7s %14s %14s %7s %11s %12s %12s\n" bed "$n" "$t" "$a" "$l" "$ratio" \
+        printf "%-8s %-8s %7s %14s %14s %7s %11s %12s %12s" bed "$n" "$t" "$a" "$l" "$ratio" \
             "$lo-$hi" "$ra" "$rl"
+        if [ -n "$native" ]; then printf " %14s %7s %11s" "$nl" "$nratio" "$nlo-$nhi"; fi
+        echo
     done
     if [ "$rounds" -gt 0 ]; then
         places="{$cpu}"
@@ -156,8 +176,10 @@ if [ "${FLOW:-1}" = 1 ]; then
     n=30600 s=${STEPS_GAS:-2000}
     "$bed" --gas --n "$n" --steps 0 --write-data "$out/gas.data" --json > /dev/null 2>&1
     for t in $threads; do
-        read -r a l ratio lo hi < <(compare "$t" "$s" 1 --gas --n "$n" -- in.gas "$out/gas.data")
-        printf "%-8s %-8s %7s %14s %14s %7s %11s\n" gas "$n" "$t" "$a" "$l" "$ratio" "$lo-$hi"
+        read -r a l ratio lo hi nl nratio nlo nhi < <(compare "$t" "$s" 1 --gas --n "$n" -- in.gas "$out/gas.data")
+        printf "%-8s %-8s %7s %14s %14s %7s %11s %12s %12s" gas "$n" "$t" "$a" "$l" "$ratio" "$lo-$hi" - -
+        if [ -n "$native" ]; then printf " %14s %7s %11s" "$nl" "$nratio" "$nlo-$nhi"; fi
+        echo
     done
 fi
 echo
