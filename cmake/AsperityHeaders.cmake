@@ -5,12 +5,16 @@ set(ASPERITY_HEADERS
   asperity/core/atomic_file.hpp
   asperity/core/checkpoint_identity.hpp
   asperity/core/error.hpp
+  asperity/core/factorial_design.hpp
+  asperity/core/factorial_effects.hpp
   asperity/core/inline.hpp
   asperity/core/lanes.hpp
   asperity/core/number_text.hpp
   asperity/core/parallel.hpp
   asperity/core/section_file.hpp
   asperity/core/stored_vector.hpp
+  asperity/core/sweep.hpp
+  asperity/core/sweep_journal.hpp
   asperity/core/type_pair_table.hpp
   asperity/core/vector.hpp
   asperity/dem.hpp
@@ -118,6 +122,7 @@ set(ASPERITY_HEADERS
   asperity/dem/particles/particle_store.hpp
   asperity/dem/particles/spatial_order.hpp
   asperity/dem/scenario/binary_collision.hpp
+  asperity/dem/scenario/force_ratios.hpp
   asperity/dem/simulation.hpp
   asperity/dem/simulation/concepts.hpp
   asperity/dem/simulation/contact_record.hpp
