@@ -121,8 +121,11 @@ set(ASPERITY_HEADERS
   asperity/dem/particles/bounding_box.hpp
   asperity/dem/particles/particle_store.hpp
   asperity/dem/particles/spatial_order.hpp
+  asperity/dem/scenario/atomistic_slab.hpp
   asperity/dem/scenario/binary_collision.hpp
+  asperity/dem/scenario/fcc_slab.hpp
   asperity/dem/scenario/force_ratios.hpp
+  asperity/dem/scenario/london_slab_sum.hpp
   asperity/dem/simulation.hpp
   asperity/dem/simulation/concepts.hpp
   asperity/dem/simulation/contact_record.hpp
