@@ -157,7 +157,7 @@ for n in $sizes; do
         fi
         printf "%-8s %-8s %7s %14s %14s %7s %11s %12s %12s" bed "$n" "$t" "$a" "$l" "$ratio" \
             "$lo-$hi" "$ra" "$rl"
-        if [ -n "$native" ]; then printf " %14s %7s %11s" "$nl" "$nratio" "$nlo-$nhi"; fi
+        if [ -n "$native" ] && [ -n "$nl" ]; then printf " %14s %7s %11s" "$nl" "$nratio" "$nlo-$nhi"; fi
         echo
     done
     if [ "$rounds" -gt 0 ]; then
@@ -178,7 +178,7 @@ if [ "${FLOW:-1}" = 1 ]; then
     for t in $threads; do
         read -r a l ratio lo hi nl nratio nlo nhi < <(compare "$t" "$s" 1 --gas --n "$n" -- in.gas "$out/gas.data")
         printf "%-8s %-8s %7s %14s %14s %7s %11s %12s %12s" gas "$n" "$t" "$a" "$l" "$ratio" "$lo-$hi" - -
-        if [ -n "$native" ]; then printf " %14s %7s %11s" "$nl" "$nratio" "$nlo-$nhi"; fi
+        if [ -n "$native" ] && [ -n "$nl" ]; then printf " %14s %7s %11s" "$nl" "$nratio" "$nlo-$nhi"; fi
         echo
     done
 fi
