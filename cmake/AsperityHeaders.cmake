@@ -23,6 +23,7 @@ set(ASPERITY_HEADERS
   asperity/dem/boundary/periodic.hpp
   asperity/dem/contact.hpp
   asperity/dem/contact/adhesion/capillary_bridge.hpp
+  asperity/dem/contact/adhesion/constant_force.hpp
   asperity/dem/contact/adhesion/detail/laplace_young.hpp
   asperity/dem/contact/adhesion/detail/laplace_young_profile.hpp
   asperity/dem/contact/adhesion/detail/van_der_waals.hpp
@@ -114,8 +115,10 @@ set(ASPERITY_HEADERS
   asperity/dem/observe/contact_census.hpp
   asperity/dem/observe/energy_budget.hpp
   asperity/dem/observe/love_weber_stress.hpp
+  asperity/dem/observe/mixture_census.hpp
   asperity/dem/observe/region_stress.hpp
   asperity/dem/observe/solid_fraction.hpp
+  asperity/dem/observe/solution_theory.hpp
   asperity/dem/observe/sphere_slab_volume.hpp
   asperity/dem/particles.hpp
   asperity/dem/particles/bounding_box.hpp

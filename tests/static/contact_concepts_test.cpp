@@ -20,14 +20,16 @@ static_assert(DampingLaw<Viscoelastic> && DampingLaw<LinearDamping> &&
               DampingLaw<RestitutionDamping>);
 static_assert(TangentialLaw<HistorySpring> && TangentialLaw<Mindlin> && TangentialLaw<ThorntonYin>);
 static_assert(AdhesionLaw<Hamaker> && AdhesionLaw<HamakerExact> && AdhesionLaw<HamakerPreContact> &&
-              AdhesionLaw<CapillaryBridge> && AdhesionLaw<Rumpf> && AdhesionLaw<Rabinovich>);
+              AdhesionLaw<CapillaryBridge> && AdhesionLaw<Rumpf> && AdhesionLaw<Rabinovich> &&
+              AdhesionLaw<ConstantForce>);
 static_assert(RollingLaw<ConstantRollingTorque> && RollingLaw<EpsdRolling> &&
               RollingLaw<TwistingSpring> &&
               RollingLaw<RollingAndTwisting<EpsdRolling, TwistingSpring>>);
 // Adhesive normal laws say so; in-contact adhesion laws say so (Contact rejects the pair).
 static_assert(Jkr::is_adhesive && JkrHysteretic::is_adhesive && Dmt::is_adhesive &&
               !Hertz::is_adhesive && !LinearSpring::is_adhesive);
-static_assert(Hamaker::acts_in_contact && !HamakerPreContact::acts_in_contact);
+static_assert(Hamaker::acts_in_contact && !HamakerPreContact::acts_in_contact &&
+              ConstantForce::acts_in_contact);
 
 // Adhesive normal laws name their friction load (Contact::friction_load).
 // The library's normal laws set sqrt_overlap themselves (Contact derives it for others).

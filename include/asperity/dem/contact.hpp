@@ -1,6 +1,7 @@
 #pragma once
 // Umbrella header of the contact-law layer: every force law and the Contact composition.
 #include "asperity/dem/contact/adhesion/capillary_bridge.hpp"
+#include "asperity/dem/contact/adhesion/constant_force.hpp"
 #include "asperity/dem/contact/adhesion/hamaker.hpp"
 #include "asperity/dem/contact/adhesion/hamaker_exact.hpp"
 #include "asperity/dem/contact/adhesion/hamaker_pre_contact.hpp"
