@@ -158,6 +158,10 @@ set(ASPERITY_HEADERS
   asperity/dem/wall/wall_load.hpp
   asperity/mc.hpp
   asperity/mc/alkane_slit.hpp
+  asperity/mc/analysis/equilibration_test.hpp
+  asperity/mc/analysis/isotherm.hpp
+  asperity/mc/analysis/isotherm_journal.hpp
+  asperity/mc/analysis/isotherm_point.hpp
   asperity/mc/bonded.hpp
   asperity/mc/bonded/bonded_growth.hpp
   asperity/mc/bonded/cosine_torsion.hpp
