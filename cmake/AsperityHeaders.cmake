@@ -96,6 +96,7 @@ set(ASPERITY_HEADERS
   asperity/dem/io/checkpoint.hpp
   asperity/dem/io/checkpoint_file.hpp
   asperity/dem/io/csv_series.hpp
+  asperity/dem/io/detail/input_file.hpp
   asperity/dem/io/lammps_data.hpp
   asperity/dem/io/lammps_data_reader.hpp
   asperity/dem/io/lammps_data_writer.hpp

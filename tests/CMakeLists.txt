@@ -51,6 +51,18 @@ if(ASPERITY_BUILD_EXAMPLES)
       set_tests_properties(example_${example} PROPERTIES LABELS example)
     endif()
   endforeach()
+  # Hostile inputs, one script per example in tests/examples/hostile/: each case asserts the
+  # exit code and that the message names the parameter.
+  file(GLOB asperity_hostile_checks CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/examples/hostile/*.cmake)
+  foreach(check IN LISTS asperity_hostile_checks)
+    get_filename_component(example ${check} NAME_WE)
+    if(TARGET ${example})
+      add_test(NAME hostile_${example}
+               COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${example}>
+                       -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/hostile_${example} -P ${check})
+      set_tests_properties(hostile_${example} PROPERTIES LABELS "example;hostile")
+    endif()
+  endforeach()
 endif()
 
 # The installed package works for a downstream project: install into a scratch prefix, then

@@ -178,8 +178,12 @@ int main(int argc, char** argv) {
             return print(results(m, sim.particles().owned_count(), steps, threads));
         }
         io::LammpsData data = io::read_lammps_data(data_file);
-        if (replicate > 1)
+        if (replicate > 1) {
+            examples::check_fits_in_memory(
+                "--replicate", static_cast<double>(data.atoms.size()) * replicate * replicate,
+                300.0 + sizeof(io::LammpsAtom));
             data = data.replicated(replicate, replicate, 1);
+        }
         ParticleStore store;
         data.add_to(store);
         const Box box{data.lo, data.hi};

@@ -116,8 +116,9 @@ struct Metrics {
     double contacts_per_particle = 0;
     /// The simulation's memory (Simulation::bytes()) per particle.
     double bytes_per_particle = 0;
-    /// Solid fraction of the slab from 2 d above the wall to 2 d below the free surface.
-    double solid_fraction = 0;
+    /// Solid fraction of the slab from 2 d above the wall to 2 d below the free surface; none
+    /// for a bed less than 4 d deep (no such slab).
+    std::optional<double> solid_fraction;
     /// Kinetic energy (translation and rotation) over the potential energy m g z above the wall:
     /// near 0 for a settled bed; none where there is no gravity.
     std::optional<double> kinetic_to_potential;
@@ -170,7 +171,8 @@ inline Metrics run_bed(BedSimulation& sim, const Box& box, std::size_t steps, bo
     const double top = observe::free_surface_height(p);
     const double area = (box.hi.x() - box.lo.x()) * (box.hi.y() - box.lo.y());
     const double lo = box.lo.z() + 2 * diameter, hi = top - 2 * diameter;
-    m.solid_fraction = hi > lo ? observe::slab_solid_fraction(p, lo, hi, area) : 0.0;
+    if (hi > lo)
+        m.solid_fraction = observe::slab_solid_fraction(p, lo, hi, area);
     double potential = 0.0;
     for (ParticleStore::Index i = 0; i < p.owned_count(); ++i)
         potential += p.mass(i) * g * (p.position(i).z() - box.lo.z());
@@ -188,7 +190,7 @@ inline nlohmann::json results(const Metrics& m, std::size_t n, std::size_t steps
     out["particle_steps_per_second"] = or_null(m.particle_steps_per_second);
     out["contacts_per_particle"] = m.contacts_per_particle;
     out["bytes_per_particle"] = m.bytes_per_particle;
-    out["solid_fraction"] = m.solid_fraction;
+    out["solid_fraction"] = or_null(m.solid_fraction);
     out["kinetic_to_potential"] = or_null(m.kinetic_to_potential);
     out["n"] = n;
     out["steps"] = steps;

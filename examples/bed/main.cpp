@@ -90,6 +90,10 @@ ParticleStore pour_and_settle(std::size_t n, double mu, std::uint64_t seed, std:
             stage.step(drag);
         settled = stage.particles();
     }
+    // Into the periodic box (the engine wraps only at neighbour rebuilds), so that the bed
+    // written with --write-data has every atom inside the box, as LAMMPS requires.
+    for (auto& x : settled.positions())
+        boundary.wrap(x);
     return settled;
 }
 
@@ -134,9 +138,18 @@ int main(int argc, char** argv) {
         Box box;
         ParticleStore store;
         if (settle) {
+            // The settled bed takes ~350 bytes per sphere (bytes_per_particle).
+            examples::check_fits_in_memory("--n", static_cast<double>(n), 300.0);
             store = pour_and_settle(n, mu, seed, threads, box, progress);
         } else {
             const io::LammpsData data = io::read_lammps_data(data_file);
+            if (data.atoms.empty())
+                throw std::invalid_argument("--data " + data_file + ": the file has no atoms");
+            for (const io::LammpsAtom& a : data.atoms)
+                if (a.type != 1) // type 2 would be the wall's (bed_model.hpp)
+                    throw std::invalid_argument(
+                        "--data " + data_file + ": atom-ID " + std::to_string(a.id) + " has type " +
+                        std::to_string(a.type) + "; the bed has one type, 1");
             data.add_to(store);
             box = {data.lo, data.hi};
         }
@@ -144,6 +157,9 @@ int main(int argc, char** argv) {
             io::write_lammps_data(write_data, io::LammpsData::from(store, box.lo, box.hi));
         BedSimulation sim = make_bed(std::move(store), box, mu, threads);
         const Metrics m = run_bed(sim, box, steps, progress);
+        if (!m.solid_fraction)
+            std::cerr << "bed: warning: the bed is less than 4 diameters deep, so it has no slab "
+                         "2 d clear of the wall and of the free surface: solid_fraction is null\n";
         const nlohmann::json out = results(m, sim.particles().owned_count(), steps, threads);
         std::cout << (json ? out.dump() : out.dump(2)) << std::endl;
     } catch (const std::exception& e) {

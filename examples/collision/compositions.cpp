@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 #include <string_view>
@@ -273,22 +274,68 @@ constexpr double refinement() {
     return std::is_same_v<typename Model::damping_law, RestitutionDamping> ? 20.0 : 1.0;
 }
 
-/// Time step: the Hertz contact time at the normal impact speed (or pi sqrt(m*/k) for a linear
-/// spring) over --steps-per-contact, refined by refinement<Model>().
+/// The shortest time of the collision [s]: the Hertz contact time at the normal impact speed
+/// (or pi sqrt(m*/k) for a linear spring), and for two spheres the time their relative path, a
+/// straight line at the impact angle, stays within touching distance 2R: the chord 2 (2R)
+/// cos(angle) / speed. Near grazing the chord is far the shorter (89.999 degrees at 1 m/s:
+/// 4.2e-8 s against t_c = 9e-5 s), and a step from t_c alone would put the whole contact in one
+/// or two steps (and report e = 1.79 for an elastic pair).
 template <class Model>
-double time_step(const Options& o, const Pair& p) {
-    const double v_n = o.speed * std::cos(o.angle_degrees * std::numbers::pi / 180.0);
+double contact_time(const Options& o, const Pair& p) {
+    check::in_range("angle", o.angle_degrees, 0.0, 90.0, true);
+    const double cos_angle = std::cos(o.angle_degrees * std::numbers::pi / 180.0);
+    const double v_n = o.speed * cos_angle;
     const double t_c =
         std::is_same_v<typename Model::normal_law, LinearSpring>
             ? std::numbers::pi * std::sqrt(p.m_eff / *o.kn)
             : hertz_contact_time(p.m_eff, p.r_eff, p.e_eff, check::positive("speed", v_n, "m/s"));
+    return p.wall ? t_c : std::min(t_c, 2.0 * (2.0 * o.radius) * cos_angle / o.speed);
+}
+
+/// Time step: contact_time() over --steps-per-contact, refined by refinement<Model>().
+template <class Model>
+double time_step(const Options& o, const Pair& p) {
     // The engine's rule for a contact time (TimeStepCheck::collision_time): at least 15 steps.
     if (!(o.steps_per_contact >= 15.0))
         throw InvalidParameter("steps_per_contact", o.steps_per_contact,
                                "[15, inf): fewer steps per contact time than the time-step "
                                "check allows (1000 recommended)");
-    return t_c / o.steps_per_contact / refinement<Model>();
+    const double dt = contact_time<Model>(o, p) / o.steps_per_contact / refinement<Model>();
+    // Near grazing the normal motion per step v cos(angle) dt shrinks towards the spacing of
+    // doubles at the positions (~R): each step then rounds it by up to half that spacing, the
+    // same way every step, and the rebound is rounding (1e-3 of e at 1000 spacings per step).
+    const double distance = p.wall ? o.radius : 2.0 * o.radius;
+    const double spacing = std::nextafter(distance, 2.0 * distance) - distance;
+    const double normal_step = o.speed * std::cos(o.angle_degrees * std::numbers::pi / 180.0) * dt;
+    if (!(normal_step >= 1000.0 * spacing)) {
+        char range[280];
+        std::snprintf(range, sizeof range,
+                      "[0, 90) degrees, and here less: the normal motion per step (%.3g m) is "
+                      "under 1000 times the spacing of doubles at the contact distance (%.3g m), "
+                      "so the rebound would be rounding; lower --angle or --steps-per-contact",
+                      normal_step, spacing);
+        throw InvalidParameter("angle", o.angle_degrees, range);
+    }
+    // The same rule for the tangential spring of constant stiffness K_t: its half period
+    // pi sqrt(m_t / K_t) with m_t = 2 m* / 7 (a solid sphere's slip under spring, spin included:
+    // 1/m_t = 1/m* + R^2/I*) must take at least 15 steps.
+    if constexpr (std::is_same_v<typename Model::tangential_law, HistorySpring>) {
+        const double k_t = o.kt.value_or(4.34e5), m_t = 2.0 * p.m_eff / 7.0;
+        const double k_t_max = m_t * std::pow(std::numbers::pi / (15.0 * dt), 2);
+        char range[240];
+        std::snprintf(range, sizeof range,
+                      "(0, %.4g] N/m at this time step: the tangential spring's half period pi "
+                      "sqrt(2 m* / (7 K_t)) needs 15 steps (raise --steps-per-contact to allow a "
+                      "stiffer spring)",
+                      k_t_max);
+        if (!(k_t <= k_t_max))
+            throw InvalidParameter("kt", k_t, range);
+    }
+    return dt;
 }
+
+/// The recorded force-overlap curve is capped at this size [bytes].
+inline constexpr double curve_limit_bytes = 1e9;
 
 template <class Model>
 Run run(const Options& o) {
@@ -308,11 +355,23 @@ Run run(const Options& o) {
     setup.time_step = time_step<Model>(o, pair);
     // "stuck" after 20 contact times in interaction (examples/collision contract), counted
     // from the start of the interaction range, which the driver starts just outside.
-    const double contact_time = setup.time_step * o.steps_per_contact * refinement<Model>();
+    const double contact = setup.time_step * o.steps_per_contact * refinement<Model>();
     const double approach =
         Model::interaction_range(params, pair.r_eff) / (o.speed * std::cos(setup.impact_angle));
-    setup.max_time = approach + 20.0 * contact_time;
+    setup.max_time = approach + 20.0 * contact;
     setup.record_curve = !o.curve.empty();
+    // Every step of the run (two of free flight, then at most max_time / dt) may add a point.
+    const double points = setup.max_time / setup.time_step + 3.0;
+    const double bytes = points * static_cast<double>(sizeof(scenario::CurvePoint));
+    if (setup.record_curve && !(bytes <= curve_limit_bytes)) {
+        char why[320];
+        std::snprintf(why, sizeof why,
+                      "--curve: too large: the run may record %.3g points, needing %.3g GB (the "
+                      "curve is limited to %.3g GB); lower --steps-per-contact (%g) or drop "
+                      "--curve",
+                      points, bytes / 1e9, curve_limit_bytes / 1e9, o.steps_per_contact);
+        throw std::invalid_argument(why);
+    }
     return {scenario::simulate_collision<Model>(params, setup),
             describe(composition_names_v<Model>), setup.time_step};
 }

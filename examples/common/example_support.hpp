@@ -13,6 +13,7 @@
 #include <exception>
 #include <filesystem>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -107,6 +108,26 @@ inline const CLI::Validator OptionalOutputFile(
 /// `->check(examples::Count)`: 0, 1, 2, ...; `->check(examples::PositiveCount)`: 1, 2, ...
 inline const CLI::Validator Count = count_at_least(0);
 inline const CLI::Validator PositiveCount = count_at_least(1);
+
+/// Throws std::invalid_argument "<option> <count>: too large: needs at least X GB, more than
+/// the Y GB of memory of this machine" when `count` items of at least `bytes_each` bytes do not
+/// fit in the physical memory, so that a huge count is refused before anything is allocated
+/// (not ended by bad_alloc or the out-of-memory killer after a long set-up).
+inline void check_fits_in_memory(std::string_view option, double count, double bytes_each) {
+    const double pages = static_cast<double>(::sysconf(_SC_PHYS_PAGES));
+    const double page = static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+    const double memory = pages > 0 && page > 0 ? pages * page : 0.0;
+    const double needed = count * bytes_each;
+    if (memory > 0 && needed > memory) {
+        char text[256];
+        std::snprintf(text, sizeof text,
+                      "%.*s %.17g: too large: needs at least %.3g GB, more than the %.3g GB of "
+                      "memory of this machine",
+                      static_cast<int>(option.size()), option.data(), count, needed / 1e9,
+                      memory / 1e9);
+        throw std::invalid_argument(text);
+    }
+}
 
 /// The output files written after a run. attempt(write) runs one write; a failure is reported
 /// on stderr ("<program>: <what went wrong> (the results are printed anyway)") instead of

@@ -29,7 +29,8 @@ int main(int argc, char** argv) {
     options.add_to(app);
     checkpointing.add_to(app);
     app.add_option("--height", height_A, "slit height between inner carbon layers [Å]");
-    app.add_option("--trials", trials, "CBMC trial positions per site (seed: 10)");
+    app.add_option("--trials", trials, "CBMC trial positions per site (seed: 10)")
+        ->check(examples::PositiveCount);
     run.add_to(app, "moves discarded (step sizes tuned)");
     app.add_option("--plot", plot, "density profile PNG ('' for none)")
         ->check(examples::OptionalOutputFile);
@@ -39,6 +40,8 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
     const std::string& species = options.species;
     try {
+        // Each trial keeps at least a position and a Rosenbluth weight.
+        examples::check_fits_in_memory("--trials", static_cast<double>(trials), 4 * sizeof(double));
         const mc::GrandCanonical ensemble = options.reservoir();
         auto system = options.slit(height_A);
         const auto moves_mix = mc::seed_move_mix(system.species(), trials);
@@ -91,16 +94,13 @@ int main(int argc, char** argv) {
         out["pressure_Pa"] = options.fugacity_given() ? nlohmann::json(nullptr)
                                                       : nlohmann::json(options.pressure_Pa);
         out["unit_cells"] = options.unit_cells;
-        out["loading_per_unit_cell"] = loading.mean();
-        out["loading_error"] = loading.error();
-        out["energy"] = energy.mean();
-        out["energy_error"] = energy.error();
+        examples::Averages averages("gcmc_slit", run.moves);
+        averages.put(out, "loading_per_unit_cell", "loading_error", loading);
+        averages.put(out, "energy", "energy_error", energy);
         out["energy_drift"] = sampler.energy_drift_K();
         if (pressures) {
-            out["solvation_pressure_Pa"] = solvation.mean();
-            out["solvation_pressure_error"] = solvation.error();
-            out["normal_pressure_Pa"] = normal.mean();
-            out["normal_pressure_error"] = normal.error();
+            averages.put(out, "solvation_pressure_Pa", "solvation_pressure_error", solvation, 1000);
+            averages.put(out, "normal_pressure_Pa", "normal_pressure_error", normal, 1000);
         }
         nlohmann::json acceptance;
         for (std::size_t i = 0; i < decltype(sampler)::move_count; ++i)
@@ -108,7 +108,8 @@ int main(int argc, char** argv) {
                 acceptance[std::string(decltype(sampler)::Set::names[i])] =
                     sampler.counters()[i].acceptance();
         out["acceptance"] = acceptance;
-        out["moves_per_second"] = cpu_s > 0.0 ? static_cast<double>(production) / cpu_s : 0.0;
+        out["moves_per_second"] = averages.value_or_null(production > 0 && cpu_s > 0.0,
+                                                         static_cast<double>(production) / cpu_s);
         out["model"] = options.model_description(trials);
         examples::OutputWrites writes("gcmc_slit");
         if (!plot.empty() && profile.samples() > 0) {
@@ -123,13 +124,15 @@ int main(int argc, char** argv) {
             writes.attempt([&] { examples::plot_png(plot, title, "z [Å]", "sites per Å^3", {s}); });
         }
         const std::string unsaved = checkpointing.finish(sampler); // results printed anyway
+        averages.warn();
+        using A = examples::Averages;
         if (run.json)
             std::cout << out.dump() << "\n";
         else
-            std::printf(
-                "loading = %.4f +- %.4f molecules per unit cell (f = %.6g Pa), %.0f moves/s\n",
-                loading.mean(), loading.error(), ensemble.fugacity_Pa(),
-                out["moves_per_second"].get<double>());
+            std::printf("loading = %s +- %s molecules per unit cell (f = %.6g Pa), %s moves/s\n",
+                        A::text(out["loading_per_unit_cell"], "%.4f").c_str(),
+                        A::text(out["loading_error"], "%.4f").c_str(), ensemble.fugacity_Pa(),
+                        A::text(out["moves_per_second"], "%.0f").c_str());
         if (!unsaved.empty()) {
             std::fprintf(stderr, "%s\n", unsaved.c_str());
             return 1;

@@ -105,17 +105,16 @@ int main(int argc, char** argv) {
         out["model"] = options.model_description(trials);
         out["initial_gap_A"] = gap_A;
         out["load_Pa"] = load_Pa;
-        out["gap_mean"] = gap.mean();
-        out["gap_error"] = gap.error();
-        out["gap_std"] = std::sqrt(gap.variance()); // the fluctuation, cf. the seed's +- values
-        out["loading_per_unit_cell"] = loading.mean();
-        out["loading_error"] = loading.error();
-        out["solvation_pressure_Pa"] = solvation.mean();
-        out["solvation_pressure_error"] = solvation.error();
+        examples::Averages averages("grand_isostress", run.moves);
+        averages.put(out, "gap_mean", "gap_error", gap);
+        examples::Averages::put_spread(out, "gap_std", gap); // the fluctuation, cf. the seed's +-
+        averages.put(out, "loading_per_unit_cell", "loading_error", loading);
+        averages.put(out, "solvation_pressure_Pa", "solvation_pressure_error", solvation, 1000);
         // Conjugate to the gap, wall-wall and cut-off jumps included: averages to the load.
-        out["normal_pressure_Pa"] = normal.mean();
-        out["normal_pressure_error"] = normal.error();
-        out["gap_acceptance"] = sampler.counters()[gap_move].acceptance();
+        averages.put(out, "normal_pressure_Pa", "normal_pressure_error", normal, 1000);
+        const auto& gap_counter = sampler.counters()[gap_move];
+        out["gap_acceptance"] =
+            averages.value_or_null(gap_counter.attempted > 0, gap_counter.acceptance());
         out["energy_drift"] = sampler.energy_drift_K();
         examples::OutputWrites writes("grand_isostress");
         if (!plot.empty() && !trace.x.empty())
@@ -130,11 +129,16 @@ int main(int argc, char** argv) {
                                    "move", {trace, trace_loading, trace_solvation, trace_normal}));
             });
         const std::string unsaved = checkpointing.finish(sampler); // results printed anyway
+        averages.warn();
+        using A = examples::Averages;
         if (run.json)
             std::cout << out.dump() << "\n";
         else
-            std::printf("gap = %.3f +- %.3f Å, loading = %.3f +- %.3f per unit cell\n", gap.mean(),
-                        gap.error(), loading.mean(), loading.error());
+            std::printf("gap = %s +- %s Å, loading = %s +- %s per unit cell\n",
+                        A::text(out["gap_mean"], "%.3f").c_str(),
+                        A::text(out["gap_error"], "%.3f").c_str(),
+                        A::text(out["loading_per_unit_cell"], "%.3f").c_str(),
+                        A::text(out["loading_error"], "%.3f").c_str());
         if (!unsaved.empty()) {
             std::fprintf(stderr, "%s\n", unsaved.c_str());
             return 1;

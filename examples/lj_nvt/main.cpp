@@ -24,10 +24,12 @@ int main(int argc, char** argv) {
     app.add_option("--cutoff", cutoff, "r_c* (truncated, not shifted)");
     app.add_option("--tail", tail, "analytic tail corrections: on|off")
         ->check(CLI::IsMember({"on", "off"}));
-    app.add_option("--n", n, "number of particles");
+    app.add_option("--n", n, "number of particles")->check(examples::PositiveCount);
     run.add_to(app, "moves discarded (step size tuned)");
     CLI11_PARSE(app, argc, argv);
     try {
+        examples::check_fits_in_memory("--n", static_cast<double>(n), 3 * sizeof(double));
+        check::positive("density", density, "rho*"); // before the step size is set from it
         mc::Translation translation;
         translation.step.set_maximum(0.5 * std::cbrt(static_cast<double>(n) / density));
         mc::Sampler sampler(mc::Canonical(temperature),
@@ -50,19 +52,25 @@ int main(int argc, char** argv) {
         out["cutoff"] = cutoff;
         out["tail"] = tail;
         out["n"] = n;
-        out["energy_per_particle"] = energy.mean();
-        out["energy_error"] = energy.error();
-        out["pressure"] = pressure.mean();
-        out["pressure_error"] = pressure.error();
-        out["acceptance"] = sampler.counters()[0].acceptance();
+        // Sampled once per sweep: a run shorter than --n moves has no sample (null, a warning).
+        examples::Averages averages("lj_nvt", run.moves);
+        averages.put(out, "energy_per_particle", "energy_error", energy, n);
+        averages.put(out, "pressure", "pressure_error", pressure, n);
+        const auto& counter = sampler.counters()[0];
+        out["acceptance"] = averages.value_or_null(counter.attempted > 0, counter.acceptance());
         out["step_size"] = sampler.moves().get<0>().step.value();
         out["energy_drift"] = sampler.energy_drift_K() / static_cast<double>(n);
+        averages.warn();
+        using A = examples::Averages;
         if (run.json)
             std::cout << out.dump() << "\n";
         else
-            std::printf("U/N = %.5f +- %.5f, P = %.5f +- %.5f (acceptance %.3f)\n", energy.mean(),
-                        energy.error(), pressure.mean(), pressure.error(),
-                        sampler.counters()[0].acceptance());
+            std::printf("U/N = %s +- %s, P = %s +- %s (acceptance %s)\n",
+                        A::text(out["energy_per_particle"], "%.5f").c_str(),
+                        A::text(out["energy_error"], "%.5f").c_str(),
+                        A::text(out["pressure"], "%.5f").c_str(),
+                        A::text(out["pressure_error"], "%.5f").c_str(),
+                        A::text(out["acceptance"], "%.3f").c_str());
     } catch (const std::exception& error) {
         std::fprintf(stderr, "%s\n", error.what());
         return 1;

@@ -46,7 +46,10 @@ TEST_CASE("write then read reproduces every field bit for bit") {
         a.type = 1 + k % 2;
         a.diameter = 1.2e-3 * (1.0 + 0.1 * u(g));
         a.density = 7900.0 + u(g);
-        a.position = Vec3(u(g), u(g), u(g)) * 1e-2;
+        // Anywhere in the box (the reader refuses atoms outside it).
+        a.position =
+            data.lo +
+            (data.hi - data.lo).cwiseProduct(Vec3(u(g), u(g), u(g)) * 0.5 + Vec3::Constant(0.5));
         a.image = Eigen::Vector3i(k % 3 - 1, 0, 2);
         a.velocity = Vec3(u(g), u(g), u(g)) * 1e-4;
         a.angular_velocity = Vec3(u(g), u(g), u(g)) * 10.0;
@@ -153,4 +156,60 @@ TEST_CASE("files we cannot use are refused with the line and the reason") {
     write_text(path, head + "Atoms\n\n1 2 0.1 1000 0.5 0.5 0.5\n");
     CHECK(error_of(path).find("atom type 2 outside [1, 1]") != std::string::npos);
     CHECK(error_of(scratch("missing.data")).find("cannot open") != std::string::npos);
+}
+
+TEST_CASE("as LAMMPS read_data: atom-IDs below 1 and atoms outside the box are refused") {
+    const std::string head = "title\n\n2 atoms\n1 atom types\n0 1 xlo xhi\n0 1 ylo yhi\n0 2 zlo "
+                             "zhi\n\nAtoms\n\n1 1 0.1 1000 0.5 0.5 0.5\n";
+    const auto path = scratch("lammps_checks.data");
+    const auto error_for = [&](const std::string& second_atom) {
+        write_text(path, head + second_atom + "\n");
+        return error_of(path);
+    };
+    // The second atom is on line 12.
+    CHECK(error_for("0 1 0.1 1000 0.5 0.5 0.5").find("line 12: invalid atom-ID 0") !=
+          std::string::npos);
+    CHECK(error_for("-3 1 0.1 1000 0.5 0.5 0.5").find("line 12: invalid atom-ID -3") !=
+          std::string::npos);
+    CHECK(error_for("1 1 0.1 1000 0.5 0.5 0.5").find("line 12: duplicate atom-ID 1") !=
+          std::string::npos);
+    const std::string outside = error_for("2 1 0.1 1000 0.5 0.5 2.0001");
+    CHECK(outside.find("line 12: atom-ID 2: z = 2.0001 lies outside the box [0, 2]") !=
+          std::string::npos);
+    CHECK(error_for("2 1 0.1 1000 -1e-9 0.5 0.5").find("atom-ID 2: x = -1e-9 lies outside") !=
+          std::string::npos);
+    CHECK(error_for("2 1 0.1 1000 0.5 nan 0.5").find("atom-ID 2: y = nan lies outside") !=
+          std::string::npos);
+    CHECK(error_for("2 1 inf 1000 0.5 0.5 0.5")
+              .find("atom-ID 2: diameter and density must be "
+                    "finite") != std::string::npos);
+    // On the bounds is inside: both atoms read.
+    write_text(path, head + "2 1 0.1 1000 1 0 2\n");
+    CHECK(read_lammps_data(path).atoms.at(1).position == Vec3(1, 0, 2));
+    write_text(path, head + "2 1 0.1 1000 1 0 2\n\nVelocities\n\n1 0 0 0 0 0 0\n2 inf 0 0 0 0 "
+                            "0\n");
+    CHECK(error_of(path).find("non-finite velocity of atom-ID 2") != std::string::npos);
+    write_text(path, head + "2 1 0.1 1000 1 0 2\n\nVelocities\n\n1 0 0 0 0 0 0\n1 0 0 0 0 0 "
+                            "0\n");
+    CHECK(error_of(path).find("second velocity line for atom-ID 1") != std::string::npos);
+}
+
+TEST_CASE("an atom count the file cannot hold is refused before anything is allocated") {
+    const auto path = scratch("lammps_huge.data");
+    const std::string tail =
+        " atoms\n1 atom types\n0 1 xlo xhi\n0 1 ylo yhi\n0 1 zlo zhi\n\nAtoms\n\n";
+    write_text(path, "title\n\n1000000000000" + tail);
+    const std::uintmax_t size = std::filesystem::file_size(path);
+    const std::string error = error_of(path);
+    CHECK(error.find("line 3: too large: the header declares 1000000000000 atoms") !=
+          std::string::npos);
+    // The bound is the file size over the shortest Atoms line, 14 bytes ("1 1 1 1 0 0 0\n").
+    CHECK(error.find("holds at most " + std::to_string(size / 14) + " Atoms lines") !=
+          std::string::npos);
+    // The shortest valid line exactly: one atom in 14 bytes more is still accepted.
+    write_text(path, "title\n\n1" + tail + "1 1 1 1 0 0 0\n");
+    CHECK(read_lammps_data(path).atoms.size() == 1);
+    // A directory is named as one, not read as an empty file.
+    CHECK(error_of(std::filesystem::temp_directory_path()).find("is a directory") !=
+          std::string::npos);
 }

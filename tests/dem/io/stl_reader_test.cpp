@@ -71,3 +71,52 @@ TEST_CASE("truncated and malformed STL files are refused") {
     CHECK_THROWS_AS((void)io::read_stl(junk), FileError);
     CHECK_THROWS_AS((void)io::read_stl(junk, -1.0), InvalidParameter);
 }
+
+namespace {
+std::string error_of(const std::filesystem::path& path, double scale = 1.0) {
+    try {
+        (void)io::read_stl(path, scale);
+    } catch (const FileError& e) {
+        return e.what();
+    }
+    return "";
+}
+} // namespace
+
+TEST_CASE("a binary file cut short is reported as binary, even with a 'solid' header") {
+    // 84 + 3 x 50 = 234 bytes declared; 224 and 100 remain.
+    const std::string cut = error_of(write_binary("asperity_cut.stl", 10));
+    CHECK(cut.find("truncated binary STL: the header declares 3 triangles (84 + 50 x 3 = 234 "
+                   "bytes), the file has 224 bytes") != std::string::npos);
+    CHECK(error_of(write_binary("asperity_cut2.stl", 134)).find("the file has 100 bytes") !=
+          std::string::npos);
+    // Header and count only: the count's bytes are not text.
+    CHECK(error_of(write_binary("asperity_cut3.stl", 150)).find("the file has 84 bytes") !=
+          std::string::npos);
+    // Cut inside the header, the file is "solid" and spaces: text, read (and refused) as ASCII.
+    CHECK(error_of(write_binary("asperity_cut5.stl", 184)).find("truncated ASCII STL") !=
+          std::string::npos);
+    const auto zeros = std::filesystem::temp_directory_path() / "asperity_zeros.stl";
+    std::ofstream(zeros, std::ios::binary) << std::string(60, '\0');
+    CHECK(error_of(zeros).find("truncated binary STL: 60 bytes, shorter than the 84-byte") !=
+          std::string::npos);
+    // A truncated ASCII file is still reported as ASCII.
+    CHECK(error_of(write_ascii("asperity_cut4.stl", true)).find("truncated ASCII STL") !=
+          std::string::npos);
+}
+
+TEST_CASE("coordinates that overflow when scaled, and directories, are refused") {
+    // Coordinates up to 1 in triangles 0 and 1, z = 2 in triangle 2: a scale of 1e308 leaves
+    // the first two finite and makes the third infinite, which is named.
+    CHECK(error_of(write_binary("asperity_big.stl"), 1e308)
+              .find("triangle 2 has a coordinate that is not finite after scaling by 1e+308") !=
+          std::string::npos);
+    CHECK(error_of(write_ascii("asperity_big.stl"), 1e308).find("triangle 2 has a coordinate") !=
+          std::string::npos);
+    CHECK(io::read_stl(write_ascii("asperity_fine.stl"), 1e300).vertices.size() == 5);
+    const std::string directory = error_of(std::filesystem::temp_directory_path());
+    CHECK(directory.find("cannot open STL file") != std::string::npos);
+    CHECK(directory.find("is a directory") != std::string::npos);
+    CHECK(error_of(std::filesystem::temp_directory_path() / "asperity_no_such.stl")
+              .find("no such file") != std::string::npos);
+}

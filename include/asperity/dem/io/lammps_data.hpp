@@ -43,7 +43,8 @@ struct LammpsData {
         check::positive("nz", nz);
         LammpsData out = *this;
         out.atoms.clear();
-        out.atoms.reserve(atoms.size() * static_cast<std::size_t>(nx * ny * nz));
+        out.atoms.reserve(atoms.size() * static_cast<std::size_t>(nx) *
+                          static_cast<std::size_t>(ny) * static_cast<std::size_t>(nz));
         const Vec3 length = hi - lo;
         std::int64_t id = 1;
         for (int k = 0; k < nz; ++k)

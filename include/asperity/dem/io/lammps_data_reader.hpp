@@ -1,15 +1,22 @@
 #pragma once
 // Reads a LAMMPS data file of atom_style sphere (see lammps_data.hpp for the columns). Accepts
 // `#` comments anywhere, blank lines, the `Atoms # sphere` style hint, optional image flags and
-// an optional Velocities section (matched by atom-ID); skips a Masses section. Anything else
-// (another atom style, a tilted box, a count mismatch, an unparsable number) throws FileError
-// naming the file, the line and the problem.
+// an optional Velocities section (matched by atom-ID); skips a Masses section. Refused as
+// LAMMPS's read_data refuses them: an atom-ID < 1 ("Invalid atom ID") or given twice, an atom
+// outside the box bounds ("Did not assign all atoms correctly"; periodic images belong in the
+// image flags, not in the coordinates). Also refused: a non-finite or non-positive diameter or
+// density, a non-finite velocity, an atom count the file is too short to hold (checked before
+// anything is allocated), another atom style, a tilted box, a count mismatch, an unparsable
+// number. Every error is a FileError naming the file, the line and, for an atom, its ID.
 #include "asperity/core/error.hpp"
+#include "asperity/dem/io/detail/input_file.hpp"
 #include "asperity/dem/io/lammps_data.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -22,13 +29,16 @@ namespace detail {
 
 class LammpsLines {
 public:
-    explicit LammpsLines(const std::filesystem::path& path) : path_(path), in_(path) {
+    explicit LammpsLines(const std::filesystem::path& path)
+        : path_(path), size_(input_file_size(path, "LAMMPS data file")), in_(path) {
         if (!in_)
             throw FileError("asperity: cannot open LAMMPS data file '" + path.string() + "'");
         std::getline(in_, title_); // the first line is always the title
         line_number_ = 1;
     }
     [[nodiscard]] const std::string& title() const noexcept { return title_; }
+    /// Size in bytes, none for a pipe or device.
+    [[nodiscard]] std::optional<std::uintmax_t> size() const noexcept { return size_; }
 
     /// Next line without its comment, split into tokens; false at end of file. `comment`
     /// receives the comment text (for the `Atoms # sphere` style hint).
@@ -73,10 +83,15 @@ public:
 
 private:
     std::filesystem::path path_;
+    std::optional<std::uintmax_t> size_;
     std::ifstream in_;
     std::string title_, line_;
     std::size_t line_number_ = 0;
 };
+
+/// The shortest Atoms line of atom_style sphere: 7 one-character columns, 6 separators and
+/// the line break. A declared atom count above size / this cannot be in the file.
+inline constexpr std::uintmax_t shortest_atom_line = 14;
 
 inline bool starts_section(const std::vector<std::string_view>& tokens) {
     const char c = tokens.front().front();
@@ -123,7 +138,9 @@ inline std::string joined(const std::vector<std::string_view>& tokens) {
                     lines.fail("Atoms section before the 'atoms' header line");
                 if (!box[0] || !box[1] || !box[2])
                     lines.fail("Atoms section before the box bounds (xlo xhi, ylo yhi, zlo zhi)");
-                data.atoms.reserve(static_cast<std::size_t>(declared_atoms));
+                // Bounded by the file size above; a pipe has no size: grow as read.
+                if (lines.size())
+                    data.atoms.reserve(static_cast<std::size_t>(declared_atoms));
             } else if (section == "Velocities") {
                 has_velocity.assign(data.atoms.size(), 0);
                 data.has_velocities = true;
@@ -140,6 +157,14 @@ inline std::string joined(const std::vector<std::string_view>& tokens) {
                 declared_atoms = lines.number<long long>(t[0], "the atom count");
                 if (declared_atoms < 0)
                     lines.fail("negative atom count");
+                const auto most = lines.size().value_or(0) / detail::shortest_atom_line;
+                if (lines.size() && static_cast<std::uintmax_t>(declared_atoms) > most)
+                    lines.fail("too large: the header declares " + std::to_string(declared_atoms) +
+                               " atoms (" +
+                               detail::gigabytes(static_cast<double>(declared_atoms) *
+                                                 static_cast<double>(sizeof(LammpsAtom))) +
+                               " in memory), but a file of " + std::to_string(*lines.size()) +
+                               " bytes holds at most " + std::to_string(most) + " Atoms lines");
             } else if (t.size() == 3 && keyword == "atom types") {
                 data.atom_types = lines.number<int>(t[0], "the number of atom types");
                 if (data.atom_types < 1)
@@ -171,21 +196,33 @@ inline std::string joined(const std::vector<std::string_view>& tokens) {
             }
             LammpsAtom a;
             a.id = lines.number<std::int64_t>(t[0], "the atom-ID");
+            const std::string atom = "atom-ID " + std::to_string(a.id);
+            if (a.id < 1)
+                lines.fail("invalid " + atom + ": atom-IDs are positive (LAMMPS: Invalid atom ID)");
             a.type = lines.number<int>(t[1], "the atom type");
             if (a.type < 1 || a.type > data.atom_types)
-                lines.fail("atom type " + std::to_string(a.type) + " outside [1, " +
+                lines.fail(atom + ": atom type " + std::to_string(a.type) + " outside [1, " +
                            std::to_string(data.atom_types) + "]");
             a.diameter = lines.number<double>(t[2], "the diameter");
             a.density = lines.number<double>(t[3], "the density");
-            if (!(a.diameter > 0.0) || !(a.density > 0.0))
-                lines.fail("diameter and density must be positive");
-            for (int k = 0; k < 3; ++k)
+            if (!(a.diameter > 0.0) || !(a.density > 0.0) || !std::isfinite(a.diameter) ||
+                !std::isfinite(a.density))
+                lines.fail(atom + ": diameter and density must be finite and positive, not " +
+                           std::string(t[2]) + " and " + std::string(t[3]));
+            for (int k = 0; k < 3; ++k) {
                 a.position[k] = lines.number<double>(t[4 + k], "a coordinate");
+                if (!(data.lo[k] <= a.position[k] && a.position[k] <= data.hi[k]))
+                    lines.fail(atom + ": " + std::string(1, char('x' + k)) + " = " +
+                               std::string(t[4 + k]) + " lies outside the box [" +
+                               detail::number_text(data.lo[k]) + ", " +
+                               detail::number_text(data.hi[k]) +
+                               "] (LAMMPS: Did not assign all atoms correctly)");
+            }
             if (data.has_images)
                 for (int k = 0; k < 3; ++k)
                     a.image[k] = lines.number<int>(t[7 + k], "an image flag");
             if (!index_of_id.emplace(a.id, data.atoms.size()).second)
-                lines.fail("duplicate atom-ID " + std::to_string(a.id));
+                lines.fail("duplicate " + atom);
             data.atoms.push_back(a);
         } else if (section == "Velocities") {
             if (t.size() != 7)
@@ -200,7 +237,11 @@ inline std::string joined(const std::vector<std::string_view>& tokens) {
             for (int k = 0; k < 3; ++k) {
                 a.velocity[k] = lines.number<double>(t[1 + k], "a velocity");
                 a.angular_velocity[k] = lines.number<double>(t[4 + k], "an angular velocity");
+                if (!std::isfinite(a.velocity[k]) || !std::isfinite(a.angular_velocity[k]))
+                    lines.fail("non-finite velocity of atom-ID " + std::to_string(id));
             }
+            if (has_velocity[it->second])
+                lines.fail("second velocity line for atom-ID " + std::to_string(id));
             has_velocity[it->second] = 1;
         }
     }
