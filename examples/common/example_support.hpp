@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <filesystem>
@@ -99,8 +100,12 @@ inline const CLI::Validator OptionalOutputFile(
     return CLI::Validator(
         [least](const std::string& text) -> std::string {
             const bool digits = !text.empty() && text.find_first_not_of("0123456789") == text.npos;
-            if (digits && (least == 0 || text.find_first_not_of('0') != text.npos))
-                return {};
+            if (digits) {
+                errno = 0;
+                const unsigned long long value = std::strtoull(text.c_str(), nullptr, 10);
+                if (errno != ERANGE && value >= least)
+                    return {};
+            }
             return "must be a whole number >= " + std::to_string(least) + ", not '" + text + "'";
         },
         least == 0 ? "COUNT" : "COUNT>=" + std::to_string(least), "COUNT");

@@ -105,3 +105,18 @@ TEST_CASE("plot_png: hostile file names run nothing") {
         CHECK_FALSE(name.ends_with(".tmp"));
     }
 }
+
+TEST_CASE("count options take whole numbers at or above their least value, in digits only") {
+    const CLI::Validator at_least_two = count_at_least(2);
+    CHECK(at_least_two("2").empty());
+    CHECK(at_least_two("10").empty());
+    CHECK(at_least_two("002").empty());
+    CHECK_FALSE(at_least_two("1").empty());
+    CHECK_FALSE(at_least_two("0").empty());
+    CHECK_FALSE(at_least_two("-3").empty());
+    CHECK_FALSE(at_least_two("1e3").empty());
+    CHECK_FALSE(at_least_two("99999999999999999999999").empty()); // beyond 64 bits
+    CHECK(Count("0").empty());
+    CHECK_FALSE(PositiveCount("0").empty());
+    CHECK(PositiveCount("1").empty());
+}
