@@ -163,6 +163,7 @@ set(ASPERITY_HEADERS
   asperity/mc/analysis/isotherm.hpp
   asperity/mc/analysis/isotherm_journal.hpp
   asperity/mc/analysis/isotherm_point.hpp
+  asperity/mc/analysis/solvation_curve.hpp
   asperity/mc/bonded.hpp
   asperity/mc/bonded/bonded_growth.hpp
   asperity/mc/bonded/cosine_torsion.hpp
@@ -234,5 +235,6 @@ set(ASPERITY_HEADERS
   asperity/mc/units.hpp
   asperity/thermo/critical_constants.hpp
   asperity/thermo/peng_robinson.hpp
+  asperity/thermo/polanyi.hpp
   asperity/version.hpp
 )

@@ -1,0 +1,86 @@
+# End-to-end check of examples/solvation: two gaps of a tiny ethane muVT run on two threads give
+# the keys of the JSON line and finite pressures; the same command on the same journal computes
+# nothing and prints the same points; a third gap added computes only that gap; bad input is
+# refused naming the option. (The physics of the analysis is in tests/mc/analysis.)
+set(common --species ethane --temperature 300 --pressure 1e6 --equilibrate 300 --sample-every 50
+           --seed 3 --png "" --png-normalised "" --json)
+set(base ${common} --moves 600)
+set(journal ${WORKDIR}/solvation.journal)
+file(REMOVE ${journal})
+
+function(run_solvation out)
+  execute_process(COMMAND ${EXE} ${base} ${ARGN} WORKING_DIRECTORY ${WORKDIR}
+                  OUTPUT_VARIABLE json RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "solvation ${ARGN} failed (${rc}): ${err}")
+  endif()
+  set(${out} "${json}" PARENT_SCOPE)
+endfunction()
+
+function(expect json key expected)
+  string(JSON value GET "${json}" ${key})
+  if(NOT value EQUAL ${expected})
+    message(SEND_ERROR "${key} = ${value}, expected ${expected}: ${json}")
+  endif()
+endfunction()
+
+run_solvation(first --gap-list 9,12 --threads 2 --journal ${journal} --csv ${WORKDIR}/solvation.csv)
+expect("${first}" computed 2)
+expect("${first}" resumed 0)
+string(JSON points LENGTH "${first}" points)
+if(NOT points EQUAL 2)
+  message(SEND_ERROR "expected 2 points: ${first}")
+endif()
+foreach(key species temperature_K fugacity load_Pa zero_crossings equilibrium_gap_A sigma_carbon_A
+            sigma_ch2_A)
+  string(JSON ignored ERROR_VARIABLE missing GET "${first}" ${key})
+  if(missing)
+    message(SEND_ERROR "key ${key} missing: ${first}")
+  endif()
+endforeach()
+foreach(i 0 1)
+  string(JSON p GET "${first}" points ${i} solvation_pressure_Pa)
+  string(JSON n GET "${first}" points ${i} normalised_gap)
+  if(NOT p MATCHES "^-?[0-9]" OR NOT n GREATER 1.0)
+    message(SEND_ERROR "point ${i}: P_s ${p}, normalised gap ${n}")
+  endif()
+endforeach()
+# (9 - 3.474) / 3.93 = 1.40611
+string(JSON n GET "${first}" points 0 normalised_gap)
+if(n LESS 1.4060 OR n GREATER 1.4062)
+  message(SEND_ERROR "normalised gap of 9 Å = ${n}, expected 1.40611")
+endif()
+if(NOT EXISTS ${WORKDIR}/solvation.csv)
+  message(SEND_ERROR "--csv wrote nothing")
+endif()
+
+# Resume: nothing recomputed, the same numbers; a new gap computes only itself.
+run_solvation(again --gap-list 9,12 --threads 2 --journal ${journal})
+expect("${again}" computed 0)
+expect("${again}" resumed 2)
+string(JSON a GET "${first}" points)
+string(JSON b GET "${again}" points)
+if(NOT a STREQUAL b)
+  message(SEND_ERROR "resumed points differ: ${b} vs ${a}")
+endif()
+run_solvation(extended --gap-list 9,10.5,12 --journal ${journal})
+expect("${extended}" computed 1)
+expect("${extended}" resumed 2)
+
+# Bad input is refused, naming the option and the valid range.
+foreach(case "--gaps;10:9:3;--gaps H2" "--gap-list;9;at least two" "--gaps;9:12:1;--gaps N"
+             "--moves;60;at least 2 x --sample-every")
+  list(GET case 0 option)
+  list(GET case 1 value)
+  list(GET case 2 message)
+  if(option STREQUAL "--moves")
+    set(args ${common} --gap-list 9,12 --moves ${value})
+  else()
+    set(args ${base} ${option} ${value})
+  endif()
+  execute_process(COMMAND ${EXE} ${args} WORKING_DIRECTORY ${WORKDIR} OUTPUT_VARIABLE ignored
+                  ERROR_VARIABLE err RESULT_VARIABLE rc)
+  if(rc EQUAL 0 OR NOT err MATCHES "${message}")
+    message(SEND_ERROR "${option} ${value} not refused with '${message}': ${rc} ${err}")
+  endif()
+endforeach()
