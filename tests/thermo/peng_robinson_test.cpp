@@ -110,6 +110,30 @@ TEST_CASE("Saturation pressure: equal fugacity of liquid and vapour, and the pha
     CHECK(-std::log10(reduced) - 1.0 == doctest::Approx(0.251).epsilon(0.05));
 }
 
+TEST_CASE("Saturation pressure close to the critical point: equal fugacities, rising to Pc") {
+    // Within a few kelvin of Tc the cubic's lone root can sit where it has no local extrema; the
+    // saturation search must still find the three-root pressure of equal fugacity, not Pc.
+    for (const char* name : {"ethane", "pentane", "pentadecane"}) {
+        const PengRobinson pr(name);
+        const double tc = pr.species().critical_temperature_K;
+        const double pc = pr.species().critical_pressure_Pa;
+        double previous = 0.0;
+        for (double reduced : {0.99, 0.993, 0.995, 0.997, 0.998}) {
+            const double t = reduced * tc;
+            const double p_sat = pr.saturation_pressure_Pa(t);
+            CAPTURE(name);
+            CAPTURE(reduced);
+            CHECK(p_sat > previous);
+            CHECK(p_sat < pc);
+            previous = p_sat;
+            const auto vols = volumes_by_bisection(pr, t, p_sat);
+            REQUIRE(vols.size() == 3);
+            CHECK(ln_phi_by_quadrature(pr, t, vols.front()) ==
+                  doctest::Approx(ln_phi_by_quadrature(pr, t, vols.back())).epsilon(1e-7));
+        }
+    }
+}
+
 TEST_CASE("Peng-Robinson bad input gives clear errors") {
     const PengRobinson pr("pentane");
     CHECK_THROWS_AS((void)pr.state(-300.0, 1e4), asperity::InvalidParameter);

@@ -128,7 +128,7 @@ private:
         std::array<double, 3> z{}; ///< ascending, all > B
         int count = 0;
         double a = 0.0, b = 0.0; ///< dimensionless A and B
-        bool vapor_like = false; ///< with one root: it lies above the cubic's local minimum
+        bool vapor_like = false; ///< with one root: it lies right of the cubic's inflection
     };
 
     [[nodiscard]] static double log_phi(double z, double a, double b) {
@@ -176,9 +176,9 @@ private:
                 r.z[r.count++] = z[i];
         if (r.count == 0)
             throw SimulationUnstable("asperity: Peng-Robinson cubic has no root above B");
-        // The cubic's local minimum is at the larger root of f'(Z) = 0.
-        const double d = c2 * c2 - 3.0 * c1;
-        r.vapor_like = d <= 0.0 || r.z[0] > (-c2 + std::sqrt(d)) / 3.0;
+        // A lone root right of the cubic's inflection point -c2/3 is on its vapour branch (past
+        // the local minimum when the cubic has extrema; near Tc it may have none).
+        r.vapor_like = r.z[0] > shift;
         return r;
     }
 
