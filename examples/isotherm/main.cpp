@@ -11,6 +11,7 @@
 #include "asperity/mc/analysis/isotherm.hpp"
 #include "asperity/thermo/peng_robinson.hpp"
 #include "example_support.hpp"
+#include "value_lists.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -30,69 +31,18 @@ namespace analysis = asperity::mc::analysis;
 
 namespace {
 
-// Bad input: the message names the option, the value and the valid range.
-[[noreturn]] void refuse(const std::string& option, const std::string& value,
-                         const std::string& valid) {
-    throw std::invalid_argument(option + " '" + value + "' refused; valid: " + valid);
-}
-
-// A finite number > 0 from `text`, or an error naming `option`, the value and the range.
-double positive_number(const std::string& option, const std::string& text) {
-    double v = 0.0;
-    std::size_t used = 0;
-    try {
-        v = std::stod(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used == 0 || used != text.size() || !std::isfinite(v) || v <= 0.0)
-        refuse(option, text, "a finite pressure > 0 [Pa]");
-    return v;
-}
-
-std::vector<std::string> split(const std::string& text, char separator) {
-    std::vector<std::string> parts;
-    std::stringstream in(text);
-    for (std::string part; std::getline(in, part, separator);)
-        parts.push_back(part);
-    if (!text.empty() && text.back() == separator)
-        parts.emplace_back();
-    return parts;
-}
-
 // --pressures P1,P2,... (strictly increasing) or --pressure-range PMIN:PMAX:N (log spaced).
 std::vector<double> pressure_list(const std::string& list, const std::string& range) {
-    std::vector<double> p;
-    if (!range.empty()) {
-        const auto parts = split(range, ':');
-        if (parts.size() != 3)
-            refuse("--pressure-range", range, "PMIN:PMAX:N");
-        const double lo = positive_number("--pressure-range PMIN", parts[0]);
-        const double hi = positive_number("--pressure-range PMAX", parts[1]);
-        if (!(hi > lo))
-            refuse("--pressure-range PMAX", parts[1], "above PMIN = " + parts[0]);
-        std::size_t used = 0;
-        long n = 0;
-        try {
-            n = std::stol(parts[2], &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used == 0 || used != parts[2].size() || n < 2 || n > 10000)
-            refuse("--pressure-range N", parts[2], "a whole number in [2, 10000]");
-        for (long i = 0; i < n; ++i)
-            p.push_back(i == n - 1 ? hi
-                                   : lo * std::pow(hi / lo, static_cast<double>(i) /
-                                                                static_cast<double>(n - 1)));
-        return p;
-    }
-    for (const std::string& part : split(list, ','))
-        p.push_back(positive_number("--pressures", part));
+    const std::string valid = "a finite pressure > 0 [Pa]";
+    if (!range.empty())
+        return examples::number_range("--pressure-range", range, "PMIN", "PMAX",
+                                      examples::Spacing::logarithmic, valid);
+    const std::vector<double> p = examples::number_list("--pressures", list, valid);
     for (std::size_t i = 1; i < p.size(); ++i)
         if (!(p[i] > p[i - 1]))
-            refuse("--pressures", list, "strictly increasing pressures");
+            examples::refuse("--pressures", list, "strictly increasing pressures");
     if (p.empty())
-        refuse("--pressures", list, "at least one pressure");
+        examples::refuse("--pressures", list, "at least one pressure");
     return p;
 }
 
@@ -192,7 +142,8 @@ int main(int argc, char** argv) {
         try {
             eos.emplace(species);
         } catch (const std::exception& e) {
-            refuse("--species", species, std::string("a known n-alkane (") + e.what() + ")");
+            examples::refuse("--species", species,
+                             std::string("a known n-alkane (") + e.what() + ")");
         }
         for (const double p : plan.pressures_Pa)
             plan.fugacities_Pa.push_back(eos->fugacity_Pa(temperature_K, p));
@@ -231,7 +182,7 @@ int main(int argc, char** argv) {
             line.update(static_cast<double>(done));
         };
         if (stop_after > 0 && !journal)
-            refuse("--stop-after", std::to_string(stop_after), "0 without --journal");
+            examples::refuse("--stop-after", std::to_string(stop_after), "0 without --journal");
         analysis::SweepOptions sweep{journal_ptr, threads};
         if (stop_after > 0)
             sweep.point_limit = stop_after;

@@ -14,6 +14,7 @@
 #include "asperity/mc/analysis/solvation_curve.hpp"
 #include "example_support.hpp"
 #include "mc_run_options.hpp"
+#include "value_lists.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -34,66 +35,17 @@ using namespace asperity;
 namespace analysis = asperity::mc::analysis;
 
 namespace {
-
-[[noreturn]] void refuse(const std::string& option, const std::string& value,
-                         const std::string& valid) {
-    throw std::invalid_argument(option + " '" + value + "' refused; valid: " + valid);
-}
-
-std::vector<std::string> split(const std::string& text, char separator) {
-    std::vector<std::string> parts;
-    std::stringstream in(text);
-    for (std::string part; std::getline(in, part, separator);)
-        parts.push_back(part);
-    if (!text.empty() && text.back() == separator)
-        parts.emplace_back();
-    return parts;
-}
-
-// A finite gap > 0 [Å] from `text`, or an error naming the option, the value and the range.
-double gap_value(const std::string& option, const std::string& text) {
-    double v = 0.0;
-    std::size_t used = 0;
-    try {
-        v = std::stod(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used == 0 || used != text.size() || !std::isfinite(v) || v <= 0.0)
-        refuse(option, text, "a finite gap > 0 [Å]");
-    return v;
-}
-
 // --gaps H1:H2:N (N evenly spaced, N >= 2) or --gap-list H1,H2,... (sorted; at least two,
 // no repeats).
 std::vector<double> gap_list(const std::string& range, const std::string& list) {
-    std::vector<double> h;
-    if (!range.empty()) {
-        const auto parts = split(range, ':');
-        if (parts.size() != 3)
-            refuse("--gaps", range, "H1:H2:N");
-        const double lo = gap_value("--gaps H1", parts[0]);
-        const double hi = gap_value("--gaps H2", parts[1]);
-        if (!(hi > lo))
-            refuse("--gaps H2", parts[1], "above H1 = " + parts[0]);
-        std::size_t used = 0;
-        long n = 0;
-        try {
-            n = std::stol(parts[2], &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used == 0 || used != parts[2].size() || n < 2 || n > 10000)
-            refuse("--gaps N", parts[2], "a whole number in [2, 10000]");
-        for (long i = 0; i < n; ++i)
-            h.push_back(lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n - 1));
-        return h;
-    }
-    for (const std::string& part : split(list, ','))
-        h.push_back(gap_value("--gap-list", part));
+    const std::string valid = "a finite gap > 0 [Å]";
+    if (!range.empty())
+        return examples::number_range("--gaps", range, "H1", "H2", examples::Spacing::linear,
+                                      valid);
+    std::vector<double> h = examples::number_list("--gap-list", list, valid);
     std::sort(h.begin(), h.end());
     if (h.size() < 2 || std::adjacent_find(h.begin(), h.end()) != h.end())
-        refuse("--gap-list", list, "at least two distinct gaps [Å]");
+        examples::refuse("--gap-list", list, "at least two distinct gaps [Å]");
     return h;
 }
 
@@ -193,13 +145,13 @@ int main(int argc, char** argv) {
     std::filesystem::path temporary;
     try {
         if (range.empty() && list.empty())
-            refuse("--gaps/--gap-list", "", "a gap range H1:H2:N or a list H1,H2,...");
+            examples::refuse("--gaps/--gap-list", "", "a gap range H1:H2:N or a list H1,H2,...");
         const std::vector<double> gaps = gap_list(range, list);
         check::finite("load_Pa", load_Pa);
         if (run.moves / sample_every < 2)
-            refuse("--moves", std::to_string(run.moves),
-                   "at least 2 x --sample-every = " + std::to_string(2 * sample_every) +
-                       " (two solvation-pressure samples per gap)");
+            examples::refuse("--moves", std::to_string(run.moves),
+                             "at least 2 x --sample-every = " + std::to_string(2 * sample_every) +
+                                 " (two solvation-pressure samples per gap)");
         const mc::GrandCanonical ensemble = options.reservoir();
         (void)options.slit(gaps.front()); // refuses a bad cut-off, cell count or gap up front
         // Every parameter of a point's run is in its key, so a journal never mixes runs.
