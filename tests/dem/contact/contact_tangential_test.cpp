@@ -121,7 +121,7 @@ TEST_CASE("rolling and twisting torques enter as +M on i and -M on j; history is
           1e-12 * r.torque_j.norm());
     CHECK(angular_momentum_residual(r, x_i, x_j) < 1e-12 * r.torque_i.norm());
     CHECK(s.rolling.twisting.angle == relative(20.0 * 5 * dt, 1e-12));
-    CHECK(detail::load(s.rolling.rolling.angle)[1] == relative(40.0 * 5 * dt, 1e-12));
+    CHECK(to_vec3(s.rolling.rolling.angle)[1] == relative(40.0 * 5 * dt, 1e-12));
 }
 
 TEST_CASE("Thornton-Yin inside Contact<Jkr, ...> starts at 8 G* a with the JKR contact radius") {

@@ -63,11 +63,10 @@ TEST_CASE("EPSD caps the torque at mu_r R* F_n and unloads elastically on revers
     CHECK(r.torque.x() == relative(-cap, 1e-14));
     CHECK(r.elastic_energy == relative(cap * cap / (2 * k_r), 1e-13));
     // The cap is reached at step 50 (theta = 1e-3 rad): 100 steps at the limit, each
-    // dissipating the rolling work cap * omega dt plus 1/2 k_r (omega dt)^2 of truncation
-    // overshoot (1e-2 of it), 5.05e-8 J in all; the step where the cap is crossed moves it by
-    // less than 1e-2 of one step's work.
-    CHECK(dissipated ==
-          relative(100 * (cap * omega * dt + 0.5 * k_r * std::pow(omega * dt, 2)), 1e-4));
+    // dissipating the rolling work cap * omega dt, 5e-8 J in all (the truncated trial energy
+    // would add 1/2 k_r (omega dt)^2 a step, 1e-2 of it); the step where the cap is crossed
+    // moves it by less than 1e-2 of one step's work.
+    CHECK(dissipated == relative(100 * cap * omega * dt, 1e-4));
     for (int n = 1; n <= 99; ++n) {
         r = EpsdRolling::evaluate(p, rolling_about_x(-omega), {}, f_n, s);
         // Passes through zero at n = 50: the tolerance is in units of the cap.
@@ -90,14 +89,14 @@ TEST_CASE("EPSD viscous part, twist insensitivity and rotation of the stored ang
     CHECK(r.torque.x() == relative(-k_r * omega * dt - c_r * omega, 1e-14));
     CHECK(r.torque.z() == 0.0);
     CHECK(r.dissipated == relative(c_r * omega * omega * dt, 1e-14));
-    const double stored = detail::load(s.angle).norm();
+    const double stored = to_vec3(s.angle).norm();
     g.relative_angular_velocity = Vec3::Zero();
     g.normal = Vec3(0.0, std::sin(0.2), std::cos(0.2)); // pair turned about x: theta stays put
     r = EpsdRolling::evaluate(p, g, {}, f_n, s);
-    CHECK(detail::load(s.angle).norm() == relative(stored, 1e-14));
+    CHECK(to_vec3(s.angle).norm() == relative(stored, 1e-14));
     g.normal = Vec3(std::sin(0.2), 0.0, std::cos(0.2)); // turned about y: theta turns with it
     r = EpsdRolling::evaluate(p, g, {}, f_n, s);
-    CHECK(std::abs(detail::load(s.angle).dot(g.normal)) < 1e-15 * stored);
+    CHECK(std::abs(to_vec3(s.angle).dot(g.normal)) < 1e-15 * stored);
     CHECK(r.torque.norm() == relative(k_r * stored, 1e-14));
 }
 

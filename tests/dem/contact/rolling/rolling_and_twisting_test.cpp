@@ -39,8 +39,8 @@ TEST_CASE("rolling and twisting torques, energies and dissipation add, histories
         REQUIRE(sum.dissipated == r.dissipated + t.dissipated);
     }
     CHECK(both.twisting.angle == twisting_only.angle);
-    CHECK(detail::load(both.rolling.angle) == detail::load(rolling_only.angle));
+    CHECK(to_vec3(both.rolling.angle) == to_vec3(rolling_only.angle));
     // Both parts were loaded (else the sums above would hold trivially for a dropped part).
     CHECK(twisting_only.angle > 0.0);
-    CHECK(detail::load(rolling_only.angle).norm() > 0.0);
+    CHECK(to_vec3(rolling_only.angle).norm() > 0.0);
 }

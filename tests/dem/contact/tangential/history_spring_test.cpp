@@ -69,13 +69,12 @@ TEST_CASE("sliding force is exactly mu F_n; the spring is truncated and unloads 
     CHECK(r.force.norm() == relative(limit, 1e-14));
     CHECK(r.force.x() < 0.0);
     // Truncated spring: |K_t s| = mu F_n, so the stored energy is mu^2 F_n^2 / (2 K_t).
-    CHECK(detail::load(s.displacement).norm() == relative(limit / k_t, 1e-14));
+    CHECK(to_vec3(s.displacement).norm() == relative(limit / k_t, 1e-14));
     CHECK(r.elastic_energy == relative(limit * limit / (2 * k_t), 1e-13));
-    // 700 steps of sliding at the limit: work mu F_n * slip = 4.2e-6 J. The truncated energy
-    // exceeds it by 1/2 K_t (v dt)^2 per step = 1e-11 J: exactly 700e-11 J more, 1.67e-3
-    // relative, which separates this from a cap at another force (1 % off: 1e-2).
-    CHECK(slip_work ==
-          relative(limit * 700 * speed * dt + 700 * 0.5 * k_t * std::pow(speed * dt, 2), 1e-6));
+    // 700 steps of sliding at the limit: the work mu F_n * slip = 4.2e-6 J that the bodies do
+    // against the force they feel. The truncated trial energy would add 1/2 K_t (v dt)^2 per
+    // step (1.67e-3 relative, which this tolerance rejects); a cap 1 % off is 1e-2.
+    CHECK(slip_work == relative(limit * 700 * speed * dt, 1e-6));
 
     // Reversal: elastic unloading from -mu F_n with slope K_t, reaching +mu F_n after a travel
     // of 2 mu F_n / K_t (600 steps). The untruncated reading of (1.15) would instead stay at
@@ -97,7 +96,7 @@ TEST_CASE("the spring stays tangent and keeps its magnitude when the normal rota
     HistorySpring::state s;
     for (int n = 0; n < 100; ++n)
         (void)step(s, speed);
-    const double stored = detail::load(s.displacement).norm();
+    const double stored = to_vec3(s.displacement).norm();
     const auto p = HistorySpring::from_stiffness(k_t, mu);
     ContactGeometry g;
     g.dt = dt;
@@ -109,7 +108,7 @@ TEST_CASE("the spring stays tangent and keeps its magnitude when the normal rota
         REQUIRE(r.force.norm() == relative(k_t * stored, 1e-14));
     }
     // The spring turned with the contact: it points along the rotated x axis.
-    CHECK(detail::load(s.displacement).normalized().dot(Vec3(std::cos(0.3), 0, -std::sin(0.3))) ==
+    CHECK(to_vec3(s.displacement).normalized().dot(Vec3(std::cos(0.3), 0, -std::sin(0.3))) ==
           relative(1.0, 1e-14));
 }
 
@@ -124,7 +123,7 @@ TEST_CASE("tangential damping adds -eta_t v_s but never lifts the force above mu
     r = step(t, speed, f_n, 1000.0);
     CHECK(r.sliding);
     CHECK(r.force.norm() == relative(mu * f_n, 1e-14));
-    CHECK(detail::load(t.displacement).x() == relative(speed * dt, 1e-14));
+    CHECK(to_vec3(t.displacement).x() == relative(speed * dt, 1e-14));
     CHECK(r.dissipated > 0.0);
 }
 
@@ -132,7 +131,7 @@ TEST_CASE("no Coulomb friction in tension; swapping i and j flips force and hist
     HistorySpring::state s;
     const TangentialResult tension = step(s, speed, -0.2);
     CHECK(tension.force.norm() == 0.0);
-    CHECK(detail::load(s.displacement).norm() == 0.0);
+    CHECK(to_vec3(s.displacement).norm() == 0.0);
 
     HistorySpring::state ij, ji;
     const auto p = HistorySpring::from_stiffness(k_t, mu);
@@ -147,7 +146,7 @@ TEST_CASE("no Coulomb friction in tension; swapping i and j flips force and hist
         const TangentialResult b = HistorySpring::evaluate(p, swapped, {}, f_n, 0.0, ji);
         REQUIRE((a.force + b.force).norm() == 0.0);
     }
-    CHECK((detail::load(ij.displacement) + detail::load(ji.displacement)).norm() == 0.0);
+    CHECK((to_vec3(ij.displacement) + to_vec3(ji.displacement)).norm() == 0.0);
 }
 
 TEST_CASE("history spring rejects invalid parameters, naming them") {

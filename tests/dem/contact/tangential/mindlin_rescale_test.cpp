@@ -102,8 +102,9 @@ TEST_CASE("MindlinRescale: a held force follows the radius down, F = F_0 a / a_0
 
 TEST_CASE("MindlinRescale is passive: dissipation >= 0 closes the work on the contact") {
     // Work done on the contact in a step, from the recurrence written out here: the trapezoid
-    // of the carried force F_c = F_old min(1, a / a_old) and the trial force F_c - K_t a v dt
-    // (exact for the linear increment), W = -(F_c + F_trial) / 2 . v dt. The law's dissipation
+    // of the forces the bodies feel, the carried force F_c = F_old min(1, a / a_old) and the
+    // new force F (the trial force F_c - K_t a v dt, limited), W = -(F_c + F) / 2 . v dt.
+    // The law's dissipation
     // must equal W - (E - E_old), with E = |F|^2 / (2 K_t a), and never be negative.
     const double mu = 0.01;
     MindlinRescale::state s;
@@ -115,7 +116,7 @@ TEST_CASE("MindlinRescale is passive: dissipation >= 0 closes the work on the co
         const Vec3 trial = carried - k_t * a * x.velocity * dt;
         force = trial.norm() > mu ? Vec3(trial * (mu / trial.norm())) : trial;
         const double energy = force.squaredNorm() / (2.0 * k_t * a);
-        const double w = -0.5 * (carried + trial).dot(x.velocity) * dt;
+        const double w = -0.5 * (carried + force).dot(x.velocity) * dt;
         const TangentialResult r = step(s, x, 1.0, mu);
         REQUIRE(r.dissipated >= 0.0);
         REQUIRE(std::abs(r.dissipated - (w - (energy - energy_old))) <=

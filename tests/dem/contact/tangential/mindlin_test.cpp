@@ -83,11 +83,12 @@ TEST_CASE("Mindlin slides at mu F, truncates the stored force and unloads with s
         r = step(s, {overlap, Vec3(0.0, 0.02, 0.0)}, load, mu);
     CHECK(r.sliding);
     CHECK(r.force.y() == relative(-mu * load, 1e-14));
-    CHECK(detail::load(s.force).y() == relative(-mu * load, 1e-14));
-    // Sliding dissipates the truncated energy: (|F_trial|^2 - (mu F)^2) / (2k), F_trial = -mu F -
-    // k v dt.
-    const double trial = mu * load + k * 0.02 * dt;
-    CHECK(r.dissipated == relative((trial * trial - mu * mu * load * load) / (2.0 * k), 1e-12));
+    CHECK(to_vec3(s.force).y() == relative(-mu * load, 1e-14));
+    // Steady sliding at the limit dissipates the sliding work mu F v dt: the bodies feel -mu F
+    // before and after the step, and the stored energy does not change (the truncated trial
+    // energy, (|F_trial|^2 - (mu F)^2) / (2k) with F_trial = -mu F - k v dt, is larger by
+    // (k v dt)^2 / (2k), 0.5 % here).
+    CHECK(r.dissipated == relative(mu * load * 0.02 * dt, 1e-12));
     CHECK(r.elastic_energy == relative(mu * mu * load * load / (2.0 * k), 1e-13));
     // Reversal: F = -mu F + k v dt n until +mu F.
     for (int n = 1; n <= 3; ++n) {
@@ -143,7 +144,7 @@ TEST_CASE("Mindlin damping adds -eta_t v while sticking, capped at the limit") {
     TangentialResult r = step(s, {overlap, v}, 1.0, 10.0, eta);
     const double elastic = -k_t * a * 0.02 * dt;
     CHECK(r.force.x() == relative(elastic - eta * 0.02, 1e-13));
-    CHECK(detail::load(s.force).x() == relative(elastic, 1e-13)); // the dashpot is not stored
+    CHECK(to_vec3(s.force).x() == relative(elastic, 1e-13)); // the dashpot is not stored
     CHECK(r.dissipated == relative(eta * 0.02 * 0.02 * dt, 1e-12));
     r = step(s, {overlap, v}, 0.01, 10.0, eta); // limit 0.1 N < |F|
     CHECK(r.force.norm() == relative(0.1, 1e-14));
@@ -177,7 +178,7 @@ TEST_CASE("Mindlin carries its force into the turning tangent plane, magnitude k
 TEST_CASE("Mindlin at zero contact radius keeps its force and stores no energy") {
     Mindlin::state s;
     step(s, {4e-6, Vec3(0.02, 0.0, 0.0)}, 1.0);
-    const Vec3 stored = detail::load(s.force);
+    const Vec3 stored = to_vec3(s.force);
     const TangentialResult r = step(s, {0.0, Vec3(0.02, 0.0, 0.0)}, 1.0);
     CHECK(r.force.x() == stored.x());
     CHECK(r.elastic_energy == 0.0);

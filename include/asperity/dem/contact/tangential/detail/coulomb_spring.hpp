@@ -73,10 +73,13 @@ struct SpringStep {
 /// by the step: x + v dt, or F - k v dt) and applies the limit:
 ///  - elastic force |F| > limit: sliding. The history is truncated to |F| = limit (Cundall and
 ///    Strack 1979) so that a reversal unloads elastically from the limit; the dashpot is inactive
-///    while sliding (as in LIGGGHTS and Ai et al. 2011). Dissipated: the elastic energy removed by
-///    the truncation, (|F_trial|^2 - limit^2) / (2k) = limit * slip + 1/2 k slip^2, i.e. the
-///    sliding work to first order in the step, and exactly what keeps the spring energy budget
-///    closed.
+///    while sliding (as in LIGGGHTS and Ai et al. 2011). Dissipated: the work the bodies do on
+///    the element in the step, the trapezoid -(F_old + F) . v dt / 2 of the forces they feel,
+///    minus the change of its elastic energy. That is the energy removed by the truncation,
+///    (|F_trial|^2 - limit^2) / (2k), less (F_trial - F) . v dt / 2: at steady sliding exactly
+///    limit * slip (the truncated energy alone adds 1/2 k slip^2 per step, which the bodies never
+///    lose: with limit 0 it booked (k v dt)^2 / (2k) a step for a contact that does nothing). It
+///    is >= 0, because |F_old| <= limit.
 ///  - otherwise the dashpot adds -eta v; if that pushes |F| above the limit, F is scaled back to
 ///    the limit (Coulomb never exceeded) without touching the spring, which is still below its
 ///    limit. Dissipated: the work of the non-elastic part, -(F_total - F) . v dt, which is >= 0.
@@ -111,7 +114,12 @@ limited_elastic_step(const V& stored, const V& velocity, const lanes::RealOf<V>&
         r.displacement = select(sliding, truncated, stored);
         r.force = select(sliding, spring ? V(-stiffness * truncated) : truncated, r.force);
         r.elastic_energy = select(sliding, truncated_energy, r.elastic_energy);
-        r.dissipated = select(sliding, R(energy - truncated_energy), R(0.0));
+        // The truncation removes energy - truncated_energy from the spring, but the bodies feel
+        // the truncated force, not the trial one: half their difference times the step's
+        // travel is work the integrator never did, and is not dissipation.
+        const V trial_force = spring ? V(-stiffness * stored) : stored;
+        const R unapplied = 0.5 * lanes::dot(V(trial_force - r.force), velocity) * dt;
+        r.dissipated = select(sliding, R(energy - truncated_energy + unapplied), R(0.0));
     }
     const auto damped = !sliding && damping > 0.0;
     if (lanes::any(damped)) {
