@@ -135,6 +135,7 @@ set(ASPERITY_HEADERS
   asperity/dem/simulation/contact_record.hpp
   asperity/dem/simulation/detail/force_blocks.hpp
   asperity/dem/simulation/detail/force_pass.hpp
+  asperity/dem/simulation/detail/guards.hpp
   asperity/dem/simulation/detail/pair_kernel.hpp
   asperity/dem/simulation/detail/part_passes.hpp
   asperity/dem/simulation/detail/validation.hpp

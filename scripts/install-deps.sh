@@ -3,7 +3,7 @@
 # this machine lacks. Safe to run repeatedly: it installs nothing when all is present.
 set -euo pipefail
 packages=(cmake ninja-build g++ libeigen3-dev libboost-dev doctest-dev libbenchmark-dev
-          libcli11-dev nlohmann-json3-dev gnuplot-nox)
+          libcli11-dev nlohmann-json3-dev gnuplot-nox clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -166,12 +166,13 @@ public:
 
     [[nodiscard]] bool has(std::uint32_t tag) const { return sections_.count(tag) != 0; }
 
-    /// The values of a section; its length must be a whole number of T (count, if given).
+    /// The values of a section; its length must be a whole number of T (count, if given;
+    /// compared as a count, so that no count * sizeof(T) can wrap around to the length).
     template <class T>
     requires std::is_trivially_copyable_v<T>
     [[nodiscard]] std::vector<T> get(std::uint32_t tag, std::size_t count = npos) const {
         const auto [offset, length] = find(tag);
-        if (length % sizeof(T) != 0 || (count != npos && length != count * sizeof(T)))
+        if (length % sizeof(T) != 0 || (count != npos && length / sizeof(T) != count))
             fail("section '" + tag_name(tag) + "' has " + std::to_string(length) +
                  " bytes, not the expected size");
         std::vector<T> values(length / sizeof(T));

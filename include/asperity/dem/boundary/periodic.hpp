@@ -2,9 +2,10 @@
 // Periodic boundaries on any subset of the axes:
 //   Periodic<Axis::x, Axis::y> box(lo, hi);   // periodic in x and y, open in z
 //   Open                                      // = Periodic<>, no periodic axis
-// The box [lo, hi) matters only on periodic axes. Minimum image assumes |d| < 1.5 L on each
-// periodic axis, which holds because the Simulation wraps positions into the box every step
-// and requires L >= 2 x the largest neighbour cut-off (one image per pair).
+// The box [lo, hi) is the period on periodic axes; on an open axis with hi > lo it is the
+// region free particles must stay in (SimulationConfig::lost_particles). Minimum image assumes
+// |d| < 1.5 L on each periodic axis, which holds because the Simulation wraps positions into the
+// box every step and requires L >= 2 x the largest neighbour cut-off (one image per pair).
 #include "asperity/core/error.hpp"
 #include "asperity/core/vector.hpp"
 #include "asperity/dem/boundary/concepts.hpp"

@@ -15,7 +15,9 @@
 // (its laws' names, law_name.hpp) and state size, and optionally the state of a
 // std::mt19937_64 (a pour's generator). The file is verified in full before anything is
 // restored; a truncated, corrupted or mismatched file (another contact model, another particle
-// count or wall pack) is refused with FileError.
+// count or wall pack), a section whose length is not its count of values, a non-finite
+// vector, a particle id saved twice or an unknown motion is refused with FileError (a bad
+// particle field that ParticleStore::add refuses, with InvalidParameter).
 //
 // Bit-for-bit continuation. The restart installs the saved forces, torques and histories
 // without re-evaluating the contacts (a re-evaluation would advance history springs a second
@@ -35,6 +37,8 @@
 // whose motion has none does not compile here.
 #include "asperity/core/error.hpp"
 #include "asperity/dem/contact/composition_registry.hpp"
+#include "asperity/dem/history/contact_history.hpp"
+#include "asperity/dem/history/wall_contact_history.hpp"
 #include "asperity/dem/io/checkpoint_file.hpp"
 #include "asperity/dem/neighbor/concepts.hpp"
 #include "asperity/dem/particles/particle_store.hpp"
@@ -43,6 +47,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <numeric>
@@ -96,11 +101,21 @@ inline std::vector<double> flat(std::span<const Vec3> values) {
         out.insert(out.end(), {v.x(), v.y(), v.z()});
     return out;
 }
+inline void require_finite(const CheckpointReader& r, std::uint32_t tag,
+                           const std::vector<double>& values) {
+    for (std::size_t k = 0; k < values.size(); ++k)
+        if (!std::isfinite(values[k]))
+            r.fail("non-finite number " + std::to_string(values[k]) + " in section '" +
+                   std::string(reinterpret_cast<const char*>(&tag), 4) + "' (entry " +
+                   std::to_string(k) + ")");
+}
 inline void put_vectors(CheckpointWriter& w, std::uint32_t tag, std::vector<double> values) {
     w.put(tag, std::span<const double>(values));
 }
+// n vectors of finite numbers (a non-finite one is refused, naming the section).
 inline std::vector<Vec3> get_vec3(const CheckpointReader& r, std::uint32_t tag, std::size_t n) {
     const auto c = r.get<double>(tag, 3 * n);
+    require_finite(r, tag, c);
     std::vector<Vec3> out(n);
     for (std::size_t i = 0; i < n; ++i)
         out[i] = Vec3(c[3 * i], c[3 * i + 1], c[3 * i + 2]);
@@ -108,6 +123,7 @@ inline std::vector<Vec3> get_vec3(const CheckpointReader& r, std::uint32_t tag, 
 }
 inline std::vector<Quat> get_quat(const CheckpointReader& r, std::uint32_t tag, std::size_t n) {
     const auto c = r.get<double>(tag, 4 * n);
+    require_finite(r, tag, c);
     std::vector<Quat> out(n);
     for (std::size_t i = 0; i < n; ++i) // coeffs() order: x, y, z, w
         out[i] = Quat(c[4 * i + 3], c[4 * i], c[4 * i + 1], c[4 * i + 2]);
@@ -240,6 +256,13 @@ void save_checkpoint(const std::filesystem::path& path, const Sim& sim,
     std::vector<ParticleStore::Index> by_id(n);
     std::iota(by_id.begin(), by_id.end(), 0);
     std::sort(by_id.begin(), by_id.end(), [&](auto a, auto b) { return id[a] < id[b]; });
+    for (std::size_t k = 0; k < n; ++k) {
+        if (k > 0 && id[by_id[k]] == id[by_id[k - 1]])
+            r.fail("particle id " + std::to_string(id[by_id[k]]) + " is saved twice");
+        if (motion[k] > Motion::prescribed)
+            r.fail("unknown motion " + std::to_string(static_cast<int>(motion[k])) +
+                   " of the particle saved at index " + std::to_string(k));
+    }
     ParticleStore store;
     store.reserve(n);
     std::vector<ParticleStore::Index> added_at(n);

@@ -11,13 +11,15 @@
 //      build -> attach history
 //   4. forces: gravity, pair loop over the half list (blocks, optionally threaded), analytic
 //      walls, wall loads, instability guard, observer's add_forces
-//   5. integrator.advance_velocities; time += dt; NaN guard
+//   5. integrator.advance_velocities; time += dt; instability guard; after a rebuild, the
+//      lost-particle guard (detail/guards.hpp)
 // With threads, 2 to 5 run in one parallel region when no rebuild is due and no observer
 // takes part (advance), else 4 and 5 do.
 // Contact histories are evaluated with the old state and committed once per step.
 // The pieces it delegates to: detail/pair_kernel.hpp (the pair loop over one force block),
 // detail/force_blocks.hpp (the blocks and their partition), detail/wall_pass.hpp (the walls,
-// their history and loads), detail/validation.hpp (set-up checks and error text).
+// their history and loads), detail/validation.hpp (set-up checks and error text),
+// detail/guards.hpp (instability, lost particles, initial overlaps).
 #include "asperity/core/error.hpp"
 #include "asperity/core/inline.hpp"
 #include "asperity/core/parallel.hpp"
@@ -32,6 +34,7 @@
 #include "asperity/dem/simulation/concepts.hpp"
 #include "asperity/dem/simulation/detail/force_blocks.hpp"
 #include "asperity/dem/simulation/detail/force_pass.hpp"
+#include "asperity/dem/simulation/detail/guards.hpp"
 #include "asperity/dem/simulation/detail/pair_kernel.hpp"
 #include "asperity/dem/simulation/detail/part_passes.hpp"
 #include "asperity/dem/simulation/detail/validation.hpp"
@@ -43,6 +46,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <string>
 #include <tuple>
@@ -69,14 +73,16 @@ public:
     /// every pair of a particle type present (and of a wall type with a particle type) must be
     /// set. Throws InvalidParameter for bad settings, a time step above the reject fraction, a
     /// periodic box shorter than twice the neighbour cut-off, a wall group without particles,
-    /// or a start with an overlap beyond max_overlap_fraction.
+    /// a start with an overlap beyond max_overlap_fraction or a free particle outside the box
+    /// on an axis that is not periodic (config.lost_particles).
     Simulation(ParticleStore particles, TypePairTable<params> pair_params,
                const SimulationConfig& config, Boundary boundary = Boundary{},
                Neighbours neighbours = Neighbours{}, Walls... walls)
         : particles_(std::move(particles)), params_(std::move(pair_params)), config_(config),
           boundary_(std::move(boundary)), neighbours_(std::move(neighbours)),
-          walls_(std::move(walls)...), cutoff_(validate_and_cutoff()) {
+          walls_(std::move(walls)...), cutoff_(validate_and_cutoff()), region_(boundary_) {
         detail::check_time_step(config_);
+        region_.refuse_outside(particles_);
         initial_forces();
     }
 
@@ -97,6 +103,7 @@ public:
     template <class Observer>
     void step(Observer& observer) {
         const double dt = config_.time_step;
+        const std::uint64_t rebuilds = rebuilds_;
         if (particles_.layout_version() != bound_layout_)
             initial_forces();
         const double t = time_ + Integrator::force_time_fraction * dt; // when forces are evaluated
@@ -110,7 +117,9 @@ public:
             advance<ForcePass{.commit = true, .energy = false, .kick = true}>(observer, t, dt);
         time_ += dt;
         ++steps_;
-        check_finite();
+        check_sound();
+        if (rebuilds_ != rebuilds) // positions were wrapped: the lost-particle check
+            lost_ += region_.handle_lost(particles_, config_.lost_particles, steps_, time_);
     }
 
     /// Recomputes forces, torques, wall loads and contact energies for the current positions
@@ -147,6 +156,8 @@ public:
     [[nodiscard]] const WallContactHistory<state>& wall_history() const noexcept {
         return walls_.history();
     }
+    /// Free particles removed for leaving the box (LostParticles::remove).
+    [[nodiscard]] std::uint64_t lost_count() const noexcept { return lost_; }
     /// Neighbour rebuilds so far (re-sorting happens at every config.sort_interval-th).
     [[nodiscard]] std::uint64_t rebuild_count() const noexcept { return rebuilds_; }
     /// Restores time and step count (checkpoint restart).
@@ -258,6 +269,7 @@ private:
             throw InvalidParameter(
                 detail::overlap_description(particles_, worst_), worst_.ratio,
                 "[0, max_overlap_fraction = " + std::to_string(config_.max_overlap_fraction) + "]");
+        detail::warn_initial_overlap(particles_, worst_, config_);
     }
 
     void bind_walls() {
@@ -276,10 +288,14 @@ private:
     [[nodiscard]] parallel::Parts parts() const noexcept { return blocks_.parts(); }
     void advance_velocities(double dt) { passes_.advance_velocities(on_parts(), dt); }
 
-    void check_finite() {
-        if (passes_.finite())
+    // The instability guard (detail/guards.hpp): |v| dt must stay within the skin.
+    void check_sound() {
+        const double reach = neighbours_.skin() > 0.0 ? neighbours_.skin() / config_.time_step
+                                                      : std::numeric_limits<double>::infinity();
+        if (passes_.sound(reach * reach))
             return;
-        if (const auto why = detail::non_finite_particle(particles_))
+        if (const auto why =
+                detail::unsound_particle(particles_, config_.time_step, neighbours_.skin()))
             throw SimulationUnstable(
                 detail::instability_message(*why, config_, steps_, time_, worst_));
     }
@@ -490,6 +506,8 @@ private:
     std::uint64_t steps_ = 0;
     std::uint64_t bound_layout_ = 0;
     std::uint64_t rebuilds_ = 0;
+    detail::LostRegion region_;
+    std::uint64_t lost_ = 0;
     bool force_rebuild_ = true;
 };
 

@@ -8,6 +8,12 @@
 
 namespace asperity::dem {
 
+/// What happens to a free particle that leaves the box on an axis that is not periodic.
+enum class LostParticles {
+    stop,  ///< the run stops (SimulationUnstable naming the particle and its position)
+    remove ///< it is removed from the store and counted (Simulation::lost_count())
+};
+
 struct SimulationConfig {
     double time_step = 0.0;        ///< dt [s], > 0
     Vec3 gravity = Vec3::Zero();   ///< g [m/s^2], acts on free particles (and free-axis walls)
@@ -15,6 +21,15 @@ struct SimulationConfig {
     /// Instability guard: an overlap alpha > max_overlap_fraction min(R_i, R_j) stops the run
     /// (InvalidParameter at the start, SimulationUnstable during a step). In (0, 1].
     double max_overlap_fraction = 0.25;
+    /// A start (construction, or the first step after particles were added or removed) with an
+    /// overlap alpha > warn_overlap_fraction min(R_i, R_j) is reported to `warnings`, naming
+    /// the pair and its position. In [0, max_overlap_fraction].
+    double warn_overlap_fraction = 0.05;
+    /// Free particles must stay in the boundary's box on the axes that are not periodic, where
+    /// it has one (hi > lo; an Open boundary made without a box has none): a particle found
+    /// outside at a neighbour rebuild stops the run or is removed (lost_particles). A start
+    /// with a particle outside is refused either way (InvalidParameter).
+    LostParticles lost_particles = LostParticles::stop;
     /// Force-loop blocks (threads with OpenMP). Results are bit-for-bit reproducible for a
     /// fixed value, with or without OpenMP; changing it changes the summation order of the
     /// force on a particle and so the last bits (docs/engine-core.md).

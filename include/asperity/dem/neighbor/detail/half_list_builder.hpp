@@ -107,6 +107,8 @@ public:
 private:
     // Rows hold a handful of partners: insertion sort beats std::sort's set-up there.
     static void sort_row(std::uint32_t* begin, std::uint32_t* end) noexcept {
+        if (end - begin < 2) // sorted; an empty list's begin may be null (no begin + 1)
+            return;
         if (end - begin > 32) {
             std::sort(begin, end);
             return;

@@ -2,13 +2,14 @@
 // The integrator's two passes of a step over the particle parts (the force blocks' rows), with
 // the checks that ride along on each part's thread where the integrator takes a per-part hook
 // (PartHookIntegrator): the neighbour structure's displacement check after the drift, where
-// it checks particle ranges (RangeCheckingStructure), and the NaN guard's sums after the second
-// kick. Each saves a parallel region of its own per step, and each part's positions are read by
-// the core that has just written them.
+// it checks particle ranges (RangeCheckingStructure), and the instability guard's sums after
+// the second kick (detail/guards.hpp). Each saves a parallel region of its own per step, and each
+// part's positions are read by the core that has just written them.
 #include "asperity/core/parallel.hpp"
 #include "asperity/dem/integrate/concepts.hpp"
 #include "asperity/dem/neighbor/concepts.hpp"
 #include "asperity/dem/particles/particle_store.hpp"
+#include "asperity/dem/simulation/detail/guards.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -77,15 +78,16 @@ public:
             return on.neighbours.needs_rebuild(on.particles, on.boundary);
     }
 
-    // The second kick, and the sums of the positions for finite(). Inside a parallel region
+    // The second kick, and the instability guard's sums for sound(). Inside a parallel region
     // (the force pass), each thread advances its own parts.
     void advance_velocities(const On& on, double dt) {
-        const auto sum_positions = [x = on.particles.positions(),
+        const auto sum_positions = [x = on.particles.positions(), v = on.particles.velocities(),
+                                    w = on.particles.angular_velocities(),
                                     this](std::size_t part, std::size_t begin, std::size_t end) {
-            double sum = 0.0;
+            PartSoundness sums;
             for (std::size_t i = begin; i < end; ++i)
-                sum += x[i].sum();
-            sums_[part] = sum;
+                sums.add(x[i], v[i], w[i]);
+            sums_[part] = sums;
         };
         if constexpr (kicks_on_parts) {
             on.integrator.advance_velocities(on.particles, dt, on.parts, sum_positions);
@@ -97,18 +99,21 @@ public:
             parallel::for_each_part(on.parts, on.particles.owned_count(), sum_positions);
         }
     }
-    // A non-finite velocity or force shows in the positions one step later; the sum costs one
-    // add per coordinate. Summed on the parts' own threads: read by another core, the positions
-    // would be fetched back by the core that drifts them (one thread's drift took twice as
-    // long).
-    [[nodiscard]] bool finite() const {
-        return std::ranges::all_of(sums_, [](double s) { return std::isfinite(s); });
+    // Whether every part's sum is finite (a non-finite force shows in the velocities, a
+    // non-finite velocity in the positions one step later) and no |v|^2 exceeds
+    // `fastest` [m^2/s^2]. The sums cost a few flops per particle, on data the kick has just
+    // written; on the parts' own threads: read by another core, the positions would be fetched
+    // back by the core that drifts them (one thread's drift took twice as long).
+    [[nodiscard]] bool sound(double fastest) const {
+        return std::ranges::all_of(sums_, [fastest](const PartSoundness& s) {
+            return std::isfinite(s.sum) && s.fastest <= fastest;
+        });
     }
     // After a new partition into `parts` parts.
-    void repartition(std::size_t parts) { sums_.assign(parts, 0.0); }
+    void repartition(std::size_t parts) { sums_.assign(parts, PartSoundness{}); }
 
 private:
-    std::vector<double> sums_;        // the NaN guard's, one per part
+    std::vector<PartSoundness> sums_; // the instability guard's, one per part
     std::vector<std::uint8_t> moved_; // the displacement check's, one per part
     bool outdated_ = false;           // the displacement check's: a rebuild is due anyway
 };

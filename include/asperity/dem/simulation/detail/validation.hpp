@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <optional>
 #include <span>
 #include <sstream>
 #include <string>
@@ -25,6 +24,8 @@ inline void validate_config(const SimulationConfig& config, const ParticleStore&
     check::in_range("max_overlap_fraction", config.max_overlap_fraction, 0.0, 1.0);
     if (!(config.max_overlap_fraction > 0.0))
         throw InvalidParameter("max_overlap_fraction", config.max_overlap_fraction, "(0, 1]");
+    check::in_range("warn_overlap_fraction", config.warn_overlap_fraction, 0.0,
+                    config.max_overlap_fraction);
     if (config.threads < 1)
         throw InvalidParameter("threads", 0.0, "[1, inf)");
     if (config.threads > 1 && !parallel::has_openmp && config.warnings != nullptr)
@@ -125,21 +126,6 @@ saved_order(const ParticleStore& particles, std::span<const ParticleStore::Id> i
         order[s] = *i;
     }
     return order;
-}
-
-// What the NaN guard reports: the first particle with a non-finite position or velocity.
-[[nodiscard]] inline std::optional<std::string>
-non_finite_particle(const ParticleStore& particles) {
-    const auto x = particles.positions();
-    const auto v = particles.velocities();
-    for (ParticleStore::Index i = 0; i < particles.owned_count(); ++i)
-        if (!x[i].allFinite() || !v[i].allFinite()) {
-            std::ostringstream why;
-            why << "non-finite position or velocity of particle id " << particles.id(i)
-                << " (index " << i << ")";
-            return why.str();
-        }
-    return std::nullopt;
 }
 
 [[nodiscard]] inline std::string overlap_description(const ParticleStore& particles,
