@@ -113,23 +113,35 @@ set(ASPERITY_HEADERS
   asperity/dem/neighbor/pair_cutoff.hpp
   asperity/dem/neighbor/verlet_list.hpp
   asperity/dem/observe.hpp
+  asperity/dem/observe/angle_of_repose.hpp
   asperity/dem/observe/contact_census.hpp
+  asperity/dem/observe/cycle_work.hpp
   asperity/dem/observe/energy_budget.hpp
+  asperity/dem/observe/line_fit.hpp
   asperity/dem/observe/love_weber_stress.hpp
   asperity/dem/observe/mixture_census.hpp
   asperity/dem/observe/region_stress.hpp
   asperity/dem/observe/solid_fraction.hpp
   asperity/dem/observe/solution_theory.hpp
   asperity/dem/observe/sphere_slab_volume.hpp
+  asperity/dem/observe/steady_state.hpp
+  asperity/dem/observe/velocity_profile.hpp
   asperity/dem/particles.hpp
   asperity/dem/particles/bounding_box.hpp
   asperity/dem/particles/particle_store.hpp
   asperity/dem/particles/spatial_order.hpp
   asperity/dem/scenario/atomistic_slab.hpp
   asperity/dem/scenario/binary_collision.hpp
+  asperity/dem/scenario/drum.hpp
+  asperity/dem/scenario/drum_ring.hpp
   asperity/dem/scenario/fcc_slab.hpp
   asperity/dem/scenario/force_ratios.hpp
   asperity/dem/scenario/london_slab_sum.hpp
+  asperity/dem/scenario/piston_damper.hpp
+  asperity/dem/scenario/piston_damper_material.hpp
+  asperity/dem/scenario/settle.hpp
+  asperity/dem/scenario/shear_plates.hpp
+  asperity/dem/scenario/shear_plates_motion.hpp
   asperity/dem/simulation.hpp
   asperity/dem/simulation/concepts.hpp
   asperity/dem/simulation/contact_record.hpp
