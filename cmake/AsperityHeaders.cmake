@@ -103,15 +103,15 @@ set(ASPERITY_HEADERS
   asperity/dem/io/stl_reader.hpp
   asperity/dem/io/vtk_writer.hpp
   asperity/dem/io/xyz_writer.hpp
-  asperity/dem/neighbor.hpp
-  asperity/dem/neighbor/all_pairs.hpp
-  asperity/dem/neighbor/cell_list.hpp
-  asperity/dem/neighbor/concepts.hpp
-  asperity/dem/neighbor/detail/cell_grid.hpp
-  asperity/dem/neighbor/detail/half_list_builder.hpp
-  asperity/dem/neighbor/half_pair_list.hpp
-  asperity/dem/neighbor/pair_cutoff.hpp
-  asperity/dem/neighbor/verlet_list.hpp
+  asperity/dem/neighbour.hpp
+  asperity/dem/neighbour/all_pairs.hpp
+  asperity/dem/neighbour/cell_list.hpp
+  asperity/dem/neighbour/concepts.hpp
+  asperity/dem/neighbour/detail/cell_grid.hpp
+  asperity/dem/neighbour/detail/half_list_builder.hpp
+  asperity/dem/neighbour/half_pair_list.hpp
+  asperity/dem/neighbour/pair_cutoff.hpp
+  asperity/dem/neighbour/verlet_list.hpp
   asperity/dem/observe.hpp
   asperity/dem/observe/angle_of_repose.hpp
   asperity/dem/observe/contact_census.hpp

@@ -41,7 +41,7 @@ static_assert(PartHookIntegrator<PositionVerlet<OrientationUpdate::none>>);
 static_assert(Integrator<PlainIntegrator> && !PartAwareIntegrator<PlainIntegrator>);
 static_assert(PartAwareIntegrator<PartsOnly> && !PartHookIntegrator<PartsOnly>);
 
-// Neighbour structures (dem/neighbor/concepts.hpp), with the open and a periodic boundary.
+// Neighbour structures (dem/neighbour/concepts.hpp), with the open and a periodic boundary.
 static_assert(RangeCheckingStructure<VerletList> && RangeCheckingStructure<VerletList, Box>);
 static_assert(PartCheckingStructure<VerletList> && PartCheckingStructure<VerletList, Box>);
 static_assert(ThreadBuildingStructure<VerletList> && ThreadBuildingStructure<VerletList, Box>);

@@ -4,7 +4,7 @@
 // threads; the engine splits work by thread number itself, so the results never depend on
 // the OpenMP schedule. Parts and NoPartHook are the vocabulary of the per-part passes of the
 // integrator and neighbour-structure protocols (dem/integrate/concepts.hpp,
-// dem/neighbor/concepts.hpp).
+// dem/neighbour/concepts.hpp).
 #include <algorithm>
 #include <cstddef>
 #include <span>

@@ -5,7 +5,7 @@
 #include "asperity/dem/boundary.hpp"
 #include "asperity/dem/history.hpp"
 #include "asperity/dem/integrate.hpp"
-#include "asperity/dem/neighbor.hpp"
+#include "asperity/dem/neighbour.hpp"
 #include "asperity/dem/particles.hpp"
 #include "asperity/dem/simulation.hpp"
 #include "asperity/dem/wall.hpp"

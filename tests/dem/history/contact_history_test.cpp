@@ -1,6 +1,6 @@
 #include "asperity/dem/history/contact_history.hpp"
 
-#include "asperity/dem/neighbor/all_pairs.hpp"
+#include "asperity/dem/neighbour/all_pairs.hpp"
 #include "asperity/dem/particles/spatial_order.hpp"
 
 #include <doctest/doctest.h>

@@ -20,7 +20,7 @@
 // tangential displacement s (1.13), i's surface relative to j's, negated; scalar fields such as
 // the peeling flag and the loading branch kept: each law documents its fields).
 #include "asperity/dem/contact/swapped_state.hpp"
-#include "asperity/dem/neighbor/half_pair_list.hpp"
+#include "asperity/dem/neighbour/half_pair_list.hpp"
 #include "asperity/dem/particles/particle_store.hpp"
 
 #include <algorithm>

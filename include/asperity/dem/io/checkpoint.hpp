@@ -40,7 +40,7 @@
 #include "asperity/dem/history/contact_history.hpp"
 #include "asperity/dem/history/wall_contact_history.hpp"
 #include "asperity/dem/io/checkpoint_file.hpp"
-#include "asperity/dem/neighbor/concepts.hpp"
+#include "asperity/dem/neighbour/concepts.hpp"
 #include "asperity/dem/particles/particle_store.hpp"
 #include "asperity/dem/wall/concepts.hpp"
 #include "asperity/dem/wall/for_each_wall.hpp"

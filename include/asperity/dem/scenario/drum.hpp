@@ -20,7 +20,7 @@
 #include "asperity/dem/insert/random_sequential.hpp"
 #include "asperity/dem/insert/uniform_diameter.hpp"
 #include "asperity/dem/integrate/velocity_verlet.hpp"
-#include "asperity/dem/neighbor/verlet_list.hpp"
+#include "asperity/dem/neighbour/verlet_list.hpp"
 #include "asperity/dem/observe/angle_of_repose.hpp"
 #include "asperity/dem/scenario/drum_ring.hpp"
 #include "asperity/dem/scenario/settle.hpp"

@@ -28,7 +28,7 @@
 #include "asperity/core/error.hpp"
 #include "asperity/dem/boundary/periodic.hpp"
 #include "asperity/dem/integrate/velocity_verlet.hpp"
-#include "asperity/dem/neighbor/verlet_list.hpp"
+#include "asperity/dem/neighbour/verlet_list.hpp"
 #include "asperity/dem/particles/particle_store.hpp"
 #include "asperity/dem/simulation/simulation.hpp"
 #include "asperity/dem/wall/plane_wall.hpp"

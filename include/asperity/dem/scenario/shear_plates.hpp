@@ -27,7 +27,7 @@
 #include "asperity/dem/insert/random_sequential.hpp"
 #include "asperity/dem/insert/uniform_diameter.hpp"
 #include "asperity/dem/integrate/velocity_verlet.hpp"
-#include "asperity/dem/neighbor/verlet_list.hpp"
+#include "asperity/dem/neighbour/verlet_list.hpp"
 #include "asperity/dem/observe/velocity_profile.hpp"
 #include "asperity/dem/particles/particle_store.hpp"
 #include "asperity/dem/scenario/shear_plates_motion.hpp"

@@ -28,7 +28,7 @@
 #include "asperity/dem/history/contact_history.hpp"
 #include "asperity/dem/history/wall_contact_history.hpp"
 #include "asperity/dem/integrate/concepts.hpp"
-#include "asperity/dem/neighbor/concepts.hpp"
+#include "asperity/dem/neighbour/concepts.hpp"
 #include "asperity/dem/particles/particle_store.hpp"
 #include "asperity/dem/particles/spatial_order.hpp"
 #include "asperity/dem/simulation/concepts.hpp"

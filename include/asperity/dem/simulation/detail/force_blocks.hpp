@@ -5,8 +5,8 @@
 // (partners across a block boundary) into its spill buffers, reduced in block order, so the
 // result depends on the partition only, never on the schedule.
 #include "asperity/core/parallel.hpp"
-#include "asperity/dem/neighbor/half_pair_list.hpp"
-#include "asperity/dem/neighbor/pair_cutoff.hpp"
+#include "asperity/dem/neighbour/half_pair_list.hpp"
+#include "asperity/dem/neighbour/pair_cutoff.hpp"
 #include "asperity/dem/particles/particle_store.hpp"
 #include "asperity/dem/simulation/detail/force_pass.hpp"
 #include "asperity/dem/simulation/step_energy.hpp"

@@ -7,7 +7,7 @@
 // part's positions are read by the core that has just written them.
 #include "asperity/core/parallel.hpp"
 #include "asperity/dem/integrate/concepts.hpp"
-#include "asperity/dem/neighbor/concepts.hpp"
+#include "asperity/dem/neighbour/concepts.hpp"
 #include "asperity/dem/particles/particle_store.hpp"
 #include "asperity/dem/simulation/detail/guards.hpp"
 

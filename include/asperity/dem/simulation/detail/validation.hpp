@@ -4,7 +4,7 @@
 #include "asperity/core/error.hpp"
 #include "asperity/core/parallel.hpp"
 #include "asperity/core/type_pair_table.hpp"
-#include "asperity/dem/neighbor/pair_cutoff.hpp"
+#include "asperity/dem/neighbour/pair_cutoff.hpp"
 #include "asperity/dem/particles/particle_store.hpp"
 #include "asperity/dem/simulation/detail/force_pass.hpp"
 #include "asperity/dem/simulation/simulation_config.hpp"

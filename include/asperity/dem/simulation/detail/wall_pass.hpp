@@ -14,7 +14,7 @@
 #include "asperity/core/type_pair_table.hpp"
 #include "asperity/dem/contact/geometry.hpp"
 #include "asperity/dem/history/wall_contact_history.hpp"
-#include "asperity/dem/neighbor/pair_cutoff.hpp"
+#include "asperity/dem/neighbour/pair_cutoff.hpp"
 #include "asperity/dem/particles/particle_store.hpp"
 #include "asperity/dem/simulation/concepts.hpp"
 #include "asperity/dem/simulation/detail/force_pass.hpp"

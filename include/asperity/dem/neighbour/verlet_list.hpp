@@ -5,8 +5,8 @@
 // step (O(N), minimum image, so wrapping across a periodic face is no displacement).
 #include "asperity/core/error.hpp"
 #include "asperity/core/parallel.hpp"
-#include "asperity/dem/neighbor/concepts.hpp"
-#include "asperity/dem/neighbor/detail/cell_grid.hpp"
+#include "asperity/dem/neighbour/concepts.hpp"
+#include "asperity/dem/neighbour/detail/cell_grid.hpp"
 
 #include <algorithm>
 #include <atomic>

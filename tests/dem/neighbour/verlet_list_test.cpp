@@ -1,4 +1,4 @@
-#include "asperity/dem/neighbor/verlet_list.hpp"
+#include "asperity/dem/neighbour/verlet_list.hpp"
 
 #include "../support/engine_fixtures.hpp"
 #include "../support/pair_sets.hpp"

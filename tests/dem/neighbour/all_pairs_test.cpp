@@ -1,4 +1,4 @@
-#include "asperity/dem/neighbor/all_pairs.hpp"
+#include "asperity/dem/neighbour/all_pairs.hpp"
 
 #include "../support/engine_fixtures.hpp"
 #include "../support/pair_sets.hpp"

@@ -1,5 +1,5 @@
-#include "asperity/dem/neighbor/all_pairs.hpp"
-#include "asperity/dem/neighbor/cell_list.hpp"
+#include "asperity/dem/neighbour/all_pairs.hpp"
+#include "asperity/dem/neighbour/cell_list.hpp"
 
 #include "../support/engine_fixtures.hpp"
 #include "../support/pair_sets.hpp"

@@ -1,8 +1,8 @@
 #pragma once
 // The reference neighbour structure: tests every pair, O(N^2), rebuilt every step. It is the
 // oracle the other structures are tested against, and fine for a few hundred particles.
-#include "asperity/dem/neighbor/concepts.hpp"
-#include "asperity/dem/neighbor/detail/half_list_builder.hpp"
+#include "asperity/dem/neighbour/concepts.hpp"
+#include "asperity/dem/neighbour/detail/half_list_builder.hpp"
 
 namespace asperity::dem {
 

@@ -12,8 +12,8 @@
 // along with the drift, a build over threads, the memory it holds, its build positions.
 #include "asperity/core/parallel.hpp"
 #include "asperity/dem/boundary/periodic.hpp"
-#include "asperity/dem/neighbor/half_pair_list.hpp"
-#include "asperity/dem/neighbor/pair_cutoff.hpp"
+#include "asperity/dem/neighbour/half_pair_list.hpp"
+#include "asperity/dem/neighbour/pair_cutoff.hpp"
 #include "asperity/dem/particles/particle_store.hpp"
 
 #include <concepts>

@@ -2,8 +2,8 @@
 // Linked cells rebuilt every step without skin: O(N), no memory of the last step. Cheaper than
 // a Verlet list when particles move a skin's worth every few steps (granular gas); see
 // detail/cell_grid.hpp for the binning of polydisperse packings.
-#include "asperity/dem/neighbor/concepts.hpp"
-#include "asperity/dem/neighbor/detail/cell_grid.hpp"
+#include "asperity/dem/neighbour/concepts.hpp"
+#include "asperity/dem/neighbour/detail/cell_grid.hpp"
 
 namespace asperity::dem {
 

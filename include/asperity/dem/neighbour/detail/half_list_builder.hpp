@@ -1,8 +1,8 @@
 #pragma once
 // Shared by the neighbour structures: the pair-acceptance rule and the assembly of found pairs
 // into a sorted CSR HalfPairList (pair stored in the row of the smaller index, rows ascending).
-#include "asperity/dem/neighbor/half_pair_list.hpp"
-#include "asperity/dem/neighbor/pair_cutoff.hpp"
+#include "asperity/dem/neighbour/half_pair_list.hpp"
+#include "asperity/dem/neighbour/pair_cutoff.hpp"
 #include "asperity/dem/particles/particle_store.hpp"
 
 #include <algorithm>

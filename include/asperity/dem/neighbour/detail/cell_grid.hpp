@@ -22,7 +22,7 @@
 // the cells over threads changes nothing in it. All buffers are reused between builds.
 #include "asperity/core/parallel.hpp"
 #include "asperity/dem/boundary/periodic.hpp"
-#include "asperity/dem/neighbor/detail/half_list_builder.hpp"
+#include "asperity/dem/neighbour/detail/half_list_builder.hpp"
 #include "asperity/dem/particles/bounding_box.hpp"
 
 #include <algorithm>
