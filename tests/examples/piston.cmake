@@ -1,9 +1,10 @@
 # Smoke run of examples/piston (seconds): a tiny unit (4 x 4 wall particles, 100 free particles
 # at 0.3) driven at 20 kHz so that a cycle is a few thousand steps. Checks the JSON keys, a
 # dissipating loop, the energy-budget cross-check (the disc's loop work against the budget's
-# dissipation + change of stored energy, whose difference is the run's first-order step error:
-# ~0.22 at dt 4 ns and ~0.07 at 1 ns here, so it must fall below 0.12 at 1 ns and by more than
-# half from 4 ns to 1 ns), a bit-exact restart of the loop work and refusals of bad input.
+# dissipation + change of stored energy: 1.5 % apart at dt 4 ns and 1.2 % at 1 ns here, so both
+# must be within 3 %; booking the truncated trial energy of sliding springs as dissipation, as
+# the tangential law once did, put them 22 % and 7 % apart), a bit-exact restart of the loop
+# work and refusals of bad input.
 set(tiny --preset demo --cell-width 4 --hole-radius 90e-6 --chamber-height 250e-6
          --solid-fraction 0.3 --frequency 20000 --amplitude 20e-6 --discard 1 --quiet --json)
 
@@ -41,12 +42,8 @@ endif()
 run_json(fine ${tiny} --cycles 4 --dt 1e-9)
 string(JSON a_coarse GET "${coarse}" agreement)
 string(JSON a_fine GET "${fine}" agreement)
-if(NOT a_fine LESS 0.12)
-  message(SEND_ERROR "budget cross-check at dt 1 ns: relative difference ${a_fine} >= 0.12")
-endif()
-# first order: halving twice must more than halve the difference
-if(a_coarse LESS 0.06 OR NOT a_fine LESS a_coarse)
-  message(SEND_ERROR "budget difference ${a_coarse} at 4 ns, ${a_fine} at 1 ns: not converging")
+if(NOT a_coarse LESS 0.03 OR NOT a_fine LESS 0.03)
+  message(SEND_ERROR "budget cross-check: relative difference ${a_coarse} at 4 ns, ${a_fine} at 1 ns, not both below 0.03")
 endif()
 
 # Restart: 2 cycles with a checkpoint, then on to 4 from it; the loop work is bit-exact.
