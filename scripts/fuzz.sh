@@ -7,12 +7,14 @@
 # build/fuzz/crashes/NAME/ (fixed, it belongs in fuzz/regressions/NAME/, which ctest replays:
 # tests/io_regressions_test.cpp). Prints the executions each target reached.
 # A fixed generator seed (SEED, default 1) makes a run repeatable: a shorter run explores a
-# prefix of a longer one's inputs from the same corpus.
-#   usage: scripts/fuzz.sh [SECONDS]      environment: CXX (default clang++), TARGETS, SEED
+# prefix of a longer one's inputs from the same corpus. RUNS caps the executions per target
+# (default: none), so that a run (CI's) stays within a prefix that a longer one has checked.
+#   usage: scripts/fuzz.sh [SECONDS]      environment: CXX (default clang++), TARGETS, SEED, RUNS
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-30}"
 seed="${SEED:-1}"
+max_runs="${RUNS:--1}"
 if ! [[ "$seconds" =~ ^[1-9][0-9]*$ ]]; then
     echo "fuzz.sh: SECONDS must be a positive whole number, got '$seconds'" >&2
     exit 2
@@ -43,7 +45,7 @@ for name in $targets; do
     log="$out/${name}.log"
     rc=0
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-        "$exe" -seed="$seed" -max_total_time="$seconds" -max_len=16384 -timeout=20 -rss_limit_mb=2048 \
+        "$exe" -seed="$seed" -runs="$max_runs" -max_total_time="$seconds" -max_len=16384 -timeout=20 -rss_limit_mb=2048 \
         -print_final_stats=1 -artifact_prefix="$crashes/" "$corpus" >"$log" 2>&1 || rc=$?
     runs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)"
     if [[ $rc -ne 0 ]]; then
@@ -51,7 +53,7 @@ for name in $targets; do
         grep -m1 -E "ERROR: |runtime error|uncaught|terminate" "$log" >&2 || tail -20 "$log" >&2
         summary+="$name: CRASH after ${runs:-?} executions (rc $rc, log $log, inputs in $crashes)"$'\n'
     else
-        summary+="$name: ${runs:-?} executions in $seconds s, no crash"$'\n'
+        summary+="$name: ${runs:-?} executions (within $seconds s), no crash"$'\n'
     fi
 done
 printf '%s' "$summary"
