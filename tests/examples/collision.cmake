@@ -7,21 +7,7 @@
 # design, and its e and W checks catch 1 %). CMake has no floating-point arithmetic, so the bounds
 # [expected (1 - tol), expected (1 + tol)] are written out; if(LESS/GREATER) compares as floating
 # point. A failed check is reported with SEND_ERROR, so one run lists every failing check.
-function(run_json out)
-  execute_process(COMMAND ${EXE} ${ARGN} --json OUTPUT_VARIABLE json RESULT_VARIABLE rc
-                  ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "collision ${ARGN} failed (${rc}): ${err}")
-  endif()
-  set(${out} "${json}" PARENT_SCOPE)
-endfunction()
-
-function(expect_between json key lo hi)
-  string(JSON value GET "${json}" ${key})
-  if(NOT (value GREATER_EQUAL ${lo} AND value LESS_EQUAL ${hi}))
-    message(SEND_ERROR "${key} = ${value}, expected in [${lo}, ${hi}]: ${json}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/support/json.cmake)
 
 function(expect_stuck json expected)
   string(JSON stuck GET "${json}" stuck)

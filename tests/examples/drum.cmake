@@ -5,14 +5,7 @@
 set(small --preset demo --diameter 0.02 --particles 200 --discard-revolutions 0.004
           --sample-revolutions 0.006 --snapshots 6)
 
-function(run_json out)
-  execute_process(COMMAND ${EXE} ${ARGN} --json OUTPUT_VARIABLE json RESULT_VARIABLE rc
-                  ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "drum ${ARGN} failed (${rc}): ${err}")
-  endif()
-  set(${out} "${json}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/support/json.cmake)
 
 function(expect_refused name)
   execute_process(COMMAND ${EXE} ${small} ${ARGN} --json OUTPUT_VARIABLE out RESULT_VARIABLE rc

@@ -3,14 +3,7 @@
 # finding for Fig 3.4: every |z| < 5); a repulsive A-B force of 20 weights segregates them
 # (s > 0.5) and an attractive one orders them (s < -0.2), so the constant force acts, with its
 # sign. Bad options are refused, naming the option, before any run.
-function(run_json out)
-  execute_process(COMMAND ${EXE} ${ARGN} --json OUTPUT_VARIABLE json RESULT_VARIABLE rc
-                  ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "mixture_census ${ARGN} failed (${rc}): ${err}")
-  endif()
-  set(${out} "${json}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/support/json.cmake)
 
 set(csv ${WORKDIR}/mixture_census_check.csv)
 file(REMOVE ${csv})

@@ -8,16 +8,9 @@
 set(tiny --preset demo --cell-width 4 --hole-radius 90e-6 --chamber-height 250e-6
          --solid-fraction 0.3 --frequency 20000 --amplitude 20e-6 --discard 1 --quiet --json)
 
-function(run_json out)
-  execute_process(COMMAND ${EXE} ${ARGN} OUTPUT_VARIABLE json RESULT_VARIABLE rc
-                  ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "piston ${ARGN} failed (${rc}): ${err}")
-  endif()
-  set(${out} "${json}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/support/json.cmake)
 
-run_json(coarse ${tiny} --cycles 4 --dt 4e-9 --csv ${WORKDIR}/piston.csv)
+run_example(coarse ${tiny} --cycles 4 --dt 4e-9 --csv ${WORKDIR}/piston.csv)
 foreach(key energy_per_cycle energy_per_cycle_spread budget_dissipation_per_cycle agreement
             cycles solid_fraction particles particle_steps_per_second)
   string(JSON value ERROR_VARIABLE missing GET "${coarse}" ${key})
@@ -39,7 +32,7 @@ if(NOT EXISTS ${WORKDIR}/piston.csv)
   message(SEND_ERROR "--csv wrote nothing")
 endif()
 
-run_json(fine ${tiny} --cycles 4 --dt 1e-9)
+run_example(fine ${tiny} --cycles 4 --dt 1e-9)
 string(JSON a_coarse GET "${coarse}" agreement)
 string(JSON a_fine GET "${fine}" agreement)
 if(NOT a_coarse LESS 0.03 OR NOT a_fine LESS 0.03)
@@ -48,8 +41,8 @@ endif()
 
 # Restart: 2 cycles with a checkpoint, then on to 4 from it; the loop work is bit-exact.
 file(REMOVE ${WORKDIR}/piston.ckpt ${WORKDIR}/piston.ckpt.run)
-run_json(half ${tiny} --cycles 2 --dt 4e-9 --checkpoint ${WORKDIR}/piston.ckpt)
-run_json(resumed ${tiny} --cycles 4 --dt 4e-9 --restart ${WORKDIR}/piston.ckpt)
+run_example(half ${tiny} --cycles 2 --dt 4e-9 --checkpoint ${WORKDIR}/piston.ckpt)
+run_example(resumed ${tiny} --cycles 4 --dt 4e-9 --restart ${WORKDIR}/piston.ckpt)
 foreach(key energy_per_cycle energy_per_cycle_spread cycles)
   string(JSON a GET "${coarse}" ${key})
   string(JSON b GET "${resumed}" ${key})

@@ -6,16 +6,9 @@
 set(small --preset demo --particles 150 --wall-length 10 --discard 0.004 --record-every 20
           --settle-ratio 1e-4 --quiet --json)
 
-function(run_json out)
-  execute_process(COMMAND ${EXE} ${ARGN} OUTPUT_VARIABLE json RESULT_VARIABLE rc
-                  ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "shear_plates ${ARGN} failed (${rc}): ${err}")
-  endif()
-  set(${out} "${json}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/support/json.cmake)
 
-run_json(full ${small} --sample 0.016 --csv ${WORKDIR}/shear_plates.csv)
+run_example(full ${small} --sample 0.016 --csv ${WORKDIR}/shear_plates.csv)
 foreach(key stress stress_error shear_rate shear_rate_error viscosity viscosity_error linearity
             dilatancy steady particles particle_steps_per_second settling)
   string(JSON value ERROR_VARIABLE missing GET "${full}" ${key})
@@ -44,8 +37,8 @@ endif()
 
 # Restart: half the window with a checkpoint, then the same run extended from it.
 file(REMOVE ${WORKDIR}/shear_plates.ckpt ${WORKDIR}/shear_plates.ckpt.run)
-run_json(half ${small} --sample 0.008 --checkpoint ${WORKDIR}/shear_plates.ckpt)
-run_json(resumed ${small} --sample 0.016 --restart ${WORKDIR}/shear_plates.ckpt)
+run_example(half ${small} --sample 0.008 --checkpoint ${WORKDIR}/shear_plates.ckpt)
+run_example(resumed ${small} --sample 0.016 --restart ${WORKDIR}/shear_plates.ckpt)
 foreach(key stress stress_error shear_rate viscosity viscosity_error linearity dilatancy strain)
   string(JSON a GET "${full}" ${key})
   string(JSON b GET "${resumed}" ${key})
@@ -79,7 +72,7 @@ endforeach()
 # spheres (demo K_n 3.44e6, K_d 12.016656) head-on at 0.12 m/s (`collision --normal hertz
 # --damping viscoelastic --kn 3.44e6 --kd 12.016656 --speed 0.12 --radius 6e-4 --density 7900
 # --steps-per-contact 4000`); the inversion must return that K_d within 0.1 %.
-run_json(calibrated ${small} --sample 0.008 --restitution 0.85248897)
+run_example(calibrated ${small} --sample 0.008 --restitution 0.85248897)
 string(JSON kd GET "${calibrated}" kd)
 if(NOT (kd GREATER 12.00463934 AND kd LESS 12.02867266))
   message(SEND_ERROR "--restitution 0.85248897: K_d ${kd}, expected 12.016656 within 0.1 %")

@@ -12,21 +12,7 @@
 # Every value check is tight to 1e-6 except the seed's claims (> 40 %, 99 %, about 1 % at a depth
 # of 20 atomic diameters), which are checked as the seed states them. A 1 % change of A or of
 # the gap fails the force checks. CMake compares as floating point in if(LESS/GREATER).
-function(run_json out)
-  execute_process(COMMAND ${EXE} ${ARGN} --json OUTPUT_VARIABLE json RESULT_VARIABLE rc
-                  ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "slab_adhesion ${ARGN} failed (${rc}): ${err}")
-  endif()
-  set(${out} "${json}" PARENT_SCOPE)
-endfunction()
-
-function(expect_between json key lo hi)
-  string(JSON value GET "${json}" ${key})
-  if(NOT (value GREATER_EQUAL ${lo} AND value LESS_EQUAL ${hi}))
-    message(SEND_ERROR "${key} = ${value}, expected in [${lo}, ${hi}]: ${json}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/support/json.cmake)
 
 run_json(demo --csv ${WORKDIR}/slab_adhesion --png ${WORKDIR}/slab_adhesion)
 expect_between("${demo}" smooth_force 5.659462467e-07 5.659473786e-07)

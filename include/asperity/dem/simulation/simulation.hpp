@@ -46,7 +46,6 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <limits>
 #include <span>
 #include <string>
 #include <tuple>
@@ -117,9 +116,10 @@ public:
             advance<ForcePass{.commit = true, .energy = false, .kick = true}>(observer, t, dt);
         time_ += dt;
         ++steps_;
-        check_sound();
+        detail::check_sound(passes_, particles_, config_, neighbours_.skin(), steps_, time_,
+                            worst_);
         if (rebuilds_ != rebuilds) // positions were wrapped: the lost-particle check
-            lost_ += region_.handle_lost(particles_, config_.lost_particles, steps_, time_);
+            region_.handle_lost(particles_, config_.lost_particles, steps_, time_);
     }
 
     /// Recomputes forces, torques, wall loads and contact energies for the current positions
@@ -157,7 +157,7 @@ public:
         return walls_.history();
     }
     /// Free particles removed for leaving the box (LostParticles::remove).
-    [[nodiscard]] std::uint64_t lost_count() const noexcept { return lost_; }
+    [[nodiscard]] std::uint64_t lost_count() const noexcept { return region_.removed(); }
     /// Neighbour rebuilds so far (re-sorting happens at every config.sort_interval-th).
     [[nodiscard]] std::uint64_t rebuild_count() const noexcept { return rebuilds_; }
     /// Restores time and step count (checkpoint restart).
@@ -265,11 +265,7 @@ private:
         update_neighbours();
         NoObserver none;
         compute_forces<ForcePass{.commit = false, .energy = true}>(none, time_);
-        if (worst_.ratio > config_.max_overlap_fraction)
-            throw InvalidParameter(
-                detail::overlap_description(particles_, worst_), worst_.ratio,
-                "[0, max_overlap_fraction = " + std::to_string(config_.max_overlap_fraction) + "]");
-        detail::warn_initial_overlap(particles_, worst_, config_);
+        detail::check_initial_overlap(particles_, worst_, config_);
     }
 
     void bind_walls() {
@@ -287,18 +283,6 @@ private:
     // Thread t's particles are [parts()[t], parts()[t + 1]): the rows of force block t.
     [[nodiscard]] parallel::Parts parts() const noexcept { return blocks_.parts(); }
     void advance_velocities(double dt) { passes_.advance_velocities(on_parts(), dt); }
-
-    // The instability guard (detail/guards.hpp): |v| dt must stay within the skin.
-    void check_sound() {
-        const double reach = neighbours_.skin() > 0.0 ? neighbours_.skin() / config_.time_step
-                                                      : std::numeric_limits<double>::infinity();
-        if (passes_.sound(reach * reach))
-            return;
-        if (const auto why =
-                detail::unsound_particle(particles_, config_.time_step, neighbours_.skin()))
-            throw SimulationUnstable(
-                detail::instability_message(*why, config_, steps_, time_, worst_));
-    }
 
     // ---- 3. neighbours -------------------------------------------------------------------------
     // Free particles are wrapped into the periodic box at every neighbour rebuild (between
@@ -506,8 +490,7 @@ private:
     std::uint64_t steps_ = 0;
     std::uint64_t bound_layout_ = 0;
     std::uint64_t rebuilds_ = 0;
-    detail::LostRegion region_;
-    std::uint64_t lost_ = 0;
+    detail::LostRegion region_; // the lost-particle guard, and its count
     bool force_rebuild_ = true;
 };
 

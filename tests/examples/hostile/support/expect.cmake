@@ -2,13 +2,26 @@
 # and -DEXE=<the example binary> -DWORKDIR=<a scratch directory>). A failed check is reported
 # with SEND_ERROR, so one run lists every failing case.
 
+# run_case(): runs ${EXE} with the calling check's ${case_ARGS} (a macro: rc, out and err land in
+# the caller); run_successfully(): the same, and a non-zero exit is reported and ends the check.
+macro(run_case)
+  execute_process(COMMAND ${EXE} ${case_ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                  ERROR_VARIABLE err TIMEOUT 60)
+endmacro()
+macro(run_successfully)
+  run_case()
+  if(NOT rc EQUAL 0)
+    message(SEND_ERROR "${case_ARGS}: exit ${rc}, expected 0; stderr: ${err}")
+    return()
+  endif()
+endmacro()
+
 # expect_refused(RC <exit codes> MESSAGE <regex> ARGS <arguments...>): the program exits with one
 # of RC (a regex alternative, e.g. "105" or "1|105"; a timeout or a signal never matches), names
 # the parameter on stderr (MESSAGE) and prints no results on stdout.
 function(expect_refused)
   cmake_parse_arguments(PARSE_ARGV 0 case "" "RC;MESSAGE" "ARGS")
-  execute_process(COMMAND ${EXE} ${case_ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out
-                  ERROR_VARIABLE err TIMEOUT 60)
+  run_case()
   if(NOT rc MATCHES "^(${case_RC})$")
     message(SEND_ERROR "${case_ARGS}: exit ${rc}, expected ${case_RC}; stderr: ${err}")
   elseif(NOT err MATCHES "${case_MESSAGE}")
@@ -22,12 +35,7 @@ endfunction()
 # JSON line has each of KEYS present and null, and stderr warns (MESSAGE).
 function(expect_null)
   cmake_parse_arguments(PARSE_ARGV 0 case "" "MESSAGE" "KEYS;ARGS")
-  execute_process(COMMAND ${EXE} ${case_ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out
-                  ERROR_VARIABLE err TIMEOUT 60)
-  if(NOT rc EQUAL 0)
-    message(SEND_ERROR "${case_ARGS}: exit ${rc}, expected 0; stderr: ${err}")
-    return()
-  endif()
+  run_successfully()
   foreach(key IN LISTS case_KEYS)
     string(JSON type ERROR_VARIABLE missing TYPE "${out}" ${key})
     if(missing OR NOT type STREQUAL "NULL")
@@ -43,12 +51,7 @@ endfunction()
 # JSON value of KEY lies in [LO, HI].
 function(expect_between)
   cmake_parse_arguments(PARSE_ARGV 0 case "" "KEY;LO;HI" "ARGS")
-  execute_process(COMMAND ${EXE} ${case_ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out
-                  ERROR_VARIABLE err TIMEOUT 60)
-  if(NOT rc EQUAL 0)
-    message(SEND_ERROR "${case_ARGS}: exit ${rc}, expected 0; stderr: ${err}")
-    return()
-  endif()
+  run_successfully()
   string(JSON value GET "${out}" ${case_KEY})
   if(NOT (value GREATER_EQUAL ${case_LO} AND value LESS_EQUAL ${case_HI}))
     message(SEND_ERROR "${case_ARGS}: ${case_KEY} = ${value}, expected in [${case_LO}, "

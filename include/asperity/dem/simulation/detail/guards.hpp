@@ -12,10 +12,12 @@
 #include "asperity/core/vector.hpp"
 #include "asperity/dem/particles/particle_store.hpp"
 #include "asperity/dem/simulation/detail/force_pass.hpp"
+#include "asperity/dem/simulation/detail/validation.hpp"
 #include "asperity/dem/simulation/simulation_config.hpp"
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <ostream>
 #include <sstream>
@@ -47,11 +49,15 @@ public:
                 return a;
         return -1;
     }
+    /// Whether particle i is a free particle outside the region.
+    [[nodiscard]] bool is_lost(const ParticleStore& p, ParticleStore::Index i) const {
+        return p.is_free(i) && outside(p.position(i)) >= 0;
+    }
     /// The free particle outside the region of lowest index, if any.
     [[nodiscard]] std::optional<ParticleStore::Index> first_lost(const ParticleStore& p) const {
         if (any_)
             for (ParticleStore::Index i = 0; i < p.owned_count(); ++i)
-                if (p.is_free(i) && outside(p.position(i)) >= 0)
+                if (is_lost(p, i))
                     return i;
         return std::nullopt;
     }
@@ -82,21 +88,21 @@ public:
     }
 
     /// After a neighbour rebuild: the free particles outside stop the run (LostParticles::stop)
-    /// or are removed (remove; all of them lost stops it too). Returns the number removed.
-    std::size_t handle_lost(ParticleStore& p, LostParticles policy, std::uint64_t step,
-                            double time) const {
+    /// or are removed and counted in removed() (remove; all of them lost stops it too).
+    void handle_lost(ParticleStore& p, LostParticles policy, std::uint64_t step, double time) {
         const auto first = first_lost(p);
         if (!first)
-            return 0;
+            return;
         std::size_t outside_count = 0;
         if (policy == LostParticles::remove)
             for (ParticleStore::Index i = 0; i < p.owned_count(); ++i)
-                outside_count += p.is_free(i) && outside(p.position(i)) >= 0;
+                outside_count += is_lost(p, i);
         if (policy == LostParticles::stop || outside_count == p.owned_count())
             throw lost_error(describe(p, *first), step, time);
-        return p.remove_if(
-            [&](ParticleStore::Index i) { return p.is_free(i) && outside(p.position(i)) >= 0; });
+        removed_ += p.remove_if([&](ParticleStore::Index i) { return is_lost(p, i); });
     }
+    /// Free particles removed so far (LostParticles::remove).
+    [[nodiscard]] std::uint64_t removed() const noexcept { return removed_; }
 
     /// The error of a particle that left the box during the run (LostParticles::stop).
     [[nodiscard]] static SimulationUnstable lost_error(const std::string& where, std::uint64_t step,
@@ -113,6 +119,7 @@ private:
     Vec3 lo_ = Vec3::Zero(), hi_ = Vec3::Zero();
     bool closed_[3] = {false, false, false};
     bool any_ = false;
+    std::uint64_t removed_ = 0;
 };
 
 /// The per-part sum of the instability guard for particles [begin, end): positions, |omega|^2
@@ -161,10 +168,29 @@ struct PartSoundness {
     return std::nullopt;
 }
 
-/// The warning for a start whose largest overlap is above warn_overlap_fraction (and within
-/// max_overlap_fraction): which pair, how much, and where.
-inline void warn_initial_overlap(const ParticleStore& p, const Worst& worst,
-                                 const SimulationConfig& config) {
+/// The instability guard after the second kick: `sound(fastest)` of the integrator passes
+/// (detail/part_passes.hpp) with |v| dt within the skin; if not, the particle that shows it
+/// stops the run (SimulationUnstable).
+template <class Passes>
+void check_sound(const Passes& passes, const ParticleStore& p, const SimulationConfig& config,
+                 double skin, std::uint64_t step, double time, const Worst& worst) {
+    const double reach =
+        skin > 0.0 ? skin / config.time_step : std::numeric_limits<double>::infinity();
+    if (passes.sound(reach * reach))
+        return;
+    if (const auto why = unsound_particle(p, config.time_step, skin))
+        throw SimulationUnstable(instability_message(*why, config, step, time, worst));
+}
+
+/// A start's largest overlap: refused above max_overlap_fraction (InvalidParameter: a bad start
+/// is the input's fault, not the run's); above warn_overlap_fraction, a warning naming the pair,
+/// how much, and where.
+inline void check_initial_overlap(const ParticleStore& p, const Worst& worst,
+                                  const SimulationConfig& config) {
+    if (worst.ratio > config.max_overlap_fraction)
+        throw InvalidParameter(
+            overlap_description(p, worst), worst.ratio,
+            "[0, max_overlap_fraction = " + std::to_string(config.max_overlap_fraction) + "]");
     if (config.warnings == nullptr || !(worst.ratio > config.warn_overlap_fraction))
         return;
     std::ostream& out = *config.warnings;
